@@ -46,3 +46,58 @@ def test_wedge_run_writes_the_gauge_contract():
     for key in ("scene", "dimension", "spacing", "h", "c0", "rho0", "correction", "n_fluid",
                 "steps", "wall_time_s", "sphstudy_version", "config"):
         assert key in ds.attrs
+
+
+def test_flat_plate_geometry_motion_and_panels():
+    cfg = make_run_config("flat_plate2d", {"b_over_s": "20"})
+    sc = build_scene("flat_plate2d", cfg.params, h_over_dx=cfg.solver.h_factor)
+    assert sc.spacing == pytest.approx(0.3048 / 20)
+    body = sc.bodies[0]
+    assert body.angle == pytest.approx(np.radians(6.0)) and body.motion.kind == "prescribed"
+    np.testing.assert_allclose(body.motion.v[0], [13.35, -1.77])
+    # every lower-surface particle lies Δx/2 above the face z = 0 of the body frame
+    assert body.local[:, 1].min() == pytest.approx(0.5 * sc.spacing)
+    assert "xi0.40" in [g.name for g in sc.gauges]
+    for seg in sc.segments:                 # panels narrower than Δx keep one column
+        assert seg.members.size > 0 and seg.area == pytest.approx(sc.spacing)
+    # c0 from the spray-root speed U + V / tan α, not from the plate speed
+    assert sc.u_max == pytest.approx(13.35 + 1.77 / np.tan(np.radians(6.0)))
+    # ends past geometric submersion: the leading edge has reached the calm level
+    assert 1.77 * sc.end_time >= 1.524 * np.sin(np.radians(6.0))
+    free = make_run_config("flat_plate2d", {"b_over_s": "20", "vertical": "free"})
+    m = build_scene("flat_plate2d", free.params, h_over_dx=1.5).bodies[0].motion
+    assert m.kind == "dynamic" and m.free == (False, True, False)
+    assert m.mass == pytest.approx(499.0 / 0.3048)
+    with pytest.raises(ConfigError, match="'vertical'"):
+        make_run_config("flat_plate2d", {"vertical": "falling"})
+    with pytest.raises(ConfigError, match="'b_over_s'"):
+        make_run_config("flat_plate2d", {"b_over_s": "2"})
+
+
+def test_ditching_half_model_and_contact_panel():
+    cfg = make_run_config("ditching3d", {"spacing": "0.02"})
+    sc = build_scene("ditching3d", cfg.params, h_over_dx=cfg.solver.h_factor)
+    assert sc.dimension == 3
+    assert sc.fluid_pos[:, 1].min() > 0.0                 # half model: y ≥ 0 only
+    assert np.any((sc.wall_pos[:, 1] < 0) & (sc.wall_pos[:, 2] > 0.1))  # symmetry wall rises
+    (seg,) = sc.segments
+    # 40 mm panel at Δx = 20 mm: of the columns at x = 0.23, 0.25, 0.27 m only 0.25 lies
+    # inside, and one y ≥ 0 column of the half model; the area is that footprint, Δx²
+    assert seg.area == pytest.approx(0.02 ** 2) and seg.members.size == 3
+    np.testing.assert_allclose(sc.gauges[0].position, [0.25, 0.0, 0.0])
+    assert sc.u_max == pytest.approx(50.0 + 1.5 / np.tan(np.radians(10.0)))
+
+
+@pytest.mark.parametrize("name,overrides", [
+    ("flat_plate2d", {"b_over_s": 10, "end_time": 0.003, "ratios": "1,2"}),
+    ("ditching3d", {"spacing": 0.05, "end_time": 0.0015, "ratios": "1,2"}),
+])
+def test_plate_scenes_write_the_gauge_contract(name, overrides):
+    ds = sphstudy.run(name, sample_rate=10000.0, progress=False, **overrides)
+    assert ds.p_gauge.dims == ("ratio", "gauge", "time")
+    assert ds.p_contact.dims == ("segment", "time")
+    x = ds.body_position.sel(body="plate", axis="x").values
+    vx = 13.35 if name == "flat_plate2d" else 50.0
+    np.testing.assert_allclose(x, vx * ds.time.values, atol=1e-12)
+    # the trailing edge has sunk into the water: it pushes the plate up
+    assert ds.body_force.sel(body="plate", axis="z").values[-1] > 0.0

@@ -10,6 +10,8 @@ from __future__ import annotations
 from ..config import ConfigError
 from .base import SceneDescription
 from .dam_break import DamBreakParams, build_dam_break
+from .ditching import DitchingParams, build_ditching
+from .flat_plate import FlatPlateParams, build_flat_plate
 from .hydrostatic import HydrostaticParams, build_hydrostatic
 from .wedge import WedgeParams, build_wedge
 
@@ -17,6 +19,8 @@ SCENES = {
     "hydrostatic": (HydrostaticParams, build_hydrostatic),
     "dam_break": (DamBreakParams, build_dam_break),
     "wedge2d": (WedgeParams, build_wedge),
+    "flat_plate2d": (FlatPlateParams, build_flat_plate),
+    "ditching3d": (DitchingParams, build_ditching),
 }
 
 

@@ -1,0 +1,103 @@
+"""Shared parts of the guided flat-plate ditching scenes (2D Smiley plate, 3D SMAES plate).
+
+The plate's body frame has its origin at the trailing edge of the lower
+surface, x along the plate towards the leading edge, z up out of the lower
+surface (y across the plate in 3D, from the centre plane).  A positive pitch α
+rotates the leading edge up, so the trailing edge touches the water first.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..geometry import box_particles, lattice_block, wall_shell
+from .base import GaugeSpec, SegmentSpec, frozen_array
+
+
+def plate_particles(length: float, thickness: float, half_width: float | None,
+                    spacing: float, layers: int) -> np.ndarray:
+    """Body-frame particles of a rigid plate whose lower surface is the plane z = 0.
+
+    The particle slab is at least ``layers`` Δx thick, whatever the physical
+    ``thickness`` (m): the Adami wall needs a full kernel support of boundary
+    particles under the wetted face, and the dry upper face carries no load.
+    In 3D (``half_width`` given, m) the slab spans y ∈ [0, half_width], the
+    half of the plate on the positive side of the symmetry plane.
+    """
+    slab = max(thickness, layers * spacing)
+    if half_width is None:
+        pts = box_particles((length, slab), spacing)
+        return pts + [0.5 * length, 0.5 * slab]
+    pts = box_particles((length, half_width, slab), spacing)
+    return pts + [0.5 * length, 0.5 * half_width, 0.5 * slab]
+
+
+def surface_gauges(xis, length: float, dimension: int) -> tuple[GaugeSpec, ...]:
+    """Gauges on the lower surface's centre line at relative positions ξ from the trailing edge."""
+    out = []
+    for xi in xis:
+        pos = np.zeros(dimension)
+        pos[0] = xi * length
+        out.append(GaugeSpec(name=f"xi{xi:.2f}", body=0, position=frozen_array(pos)))
+    return tuple(out)
+
+
+def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
+                     spacing: float) -> tuple[SegmentSpec, ...]:
+    """Contact panels of edge ``edge`` (m) centred on each gauge of the lower surface.
+
+    Members are the body particles of the slab under the panel footprint (all
+    ``layers``) whose centres lie inside it, at least the nearest particle column.  The
+    area is the footprint the members cover (columns × Δx per axis): that is
+    the area their summed force acts on, and the nominal edge² (edge in 2D)
+    when the edge is a multiple of Δx.  On a symmetry plane (3D half model,
+    gauge at y = 0) only the y ≥ 0 half of the panel exists.
+    """
+    dim = local.shape[1]
+    normal = np.zeros(dim)
+    normal[-1] = -1.0
+    near_face = local[:, -1] < layers * spacing
+    out = []
+    for g in gauges:
+        inside = near_face.copy()
+        for axis in range(dim - 1):
+            dist = np.abs(local[:, axis] - g.position[axis])
+            reach = max(0.5 * edge * (1.0 - 1e-9), dist[near_face].min() * (1.0 + 1e-9))
+            inside &= dist <= reach
+        columns = np.unique(np.round(local[inside, :-1] / spacing), axis=0).shape[0]
+        out.append(SegmentSpec(name=g.name, body=0, members=frozen_array(np.flatnonzero(inside),
+                                                                         np.int64),
+                               center=g.position, normal=frozen_array(normal),
+                               area=columns * spacing ** (dim - 1)))
+    return tuple(out)
+
+
+def submersion_time(length: float, pitch_deg: float, vz: float, fraction: float = 1.0) -> float:
+    """Time (s) for the calm level to reach ``fraction`` of the plate from the trailing edge.
+
+    Geometric (no pile-up): the trailing edge starts at the calm level and
+    sinks at ``vz``, so the point ξL is reached when vz t = ξ L sin α.  The
+    pile-up of the water ahead of the plate wets it earlier, so this bounds the
+    wetting time from above.
+    """
+    return fraction * length * math.sin(math.radians(pitch_deg)) / vz
+
+
+def spray_root_speed(vx: float, vz: float, pitch_deg: float) -> float:
+    """Speed of the spray root relative to the plate, U + V / tan α (m/s).
+
+    The intersection of the sinking, advancing plate with the calm level moves
+    along it at V / tan α and the plate moves at U through the water, so the
+    water meets the spray root at about this speed: it sets c0.
+    """
+    return vx + vz / math.tan(math.radians(pitch_deg))
+
+
+def tank(lo, hi, spacing: float, layers: int, *, wall_height: float) -> tuple[np.ndarray, ...]:
+    """Fluid lattice filling [lo, hi] and an open-top wall shell rising ``wall_height`` above it."""
+    fluid = lattice_block(lo, hi, spacing)
+    top = np.array(hi, float)
+    top[-1] += wall_height
+    return fluid, wall_shell(lo, top, spacing, layers)
