@@ -1,11 +1,12 @@
 # make test   — create .venv if missing, install sphstudy into it, run the test suite
+# make study  — the default Snakemake sensitivity study (config/config.yaml) into results/
 # make demo   — run the demo scene (2D dam break) into results/
 # make bench  — throughput benchmark (writes benchmarks/results/throughput.json)
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: test demo bench clean-cache
+.PHONY: test study demo bench clean-cache
 
 $(BIN)/.installed: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -15,6 +16,9 @@ $(BIN)/.installed: pyproject.toml
 
 test: $(BIN)/.installed
 	$(BIN)/python -m pytest -q
+
+study: $(BIN)/.installed
+	$(BIN)/snakemake --cores 2
 
 demo: $(BIN)/.installed
 	$(BIN)/sphstudy run dam_break --out results/dam_break.nc --vtk results/dam_break_vtk

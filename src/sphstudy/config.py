@@ -89,6 +89,12 @@ class SolverConfig:
     cfl: float = spec(0.2, "Courant number of the time step", lo=0.0, hi=1.5, lo_open=True)
     alpha: float = spec(0.02, "Monaghan artificial viscosity α (0.1: impact runs without "
                         "density diffusion stay stable)", lo=0.0, hi=1.0)
+    # a body sliding past the water at U drags it through the viscous term with a stress of
+    # order α ρ c0 U (400 kPa for the Smiley plate at α = 0.1); walls are slip walls in the
+    # inviscid model, so scenes with fast tangential motion set wall_alpha = 0
+    wall_alpha: float | None = spec(None, "artificial viscosity α between fluid and wall/body "
+                                    "particles; empty: same as alpha; 0: slip walls",
+                                    lo=0.0, hi=1.0, optional=True)
     beta: float = spec(0.0, "Monaghan artificial viscosity β", lo=0.0, hi=2.0)
     gamma: float = spec(7.0, "Tait EOS exponent γ", lo=1.0, hi=10.0)
     rho0: float = spec(1000.0, "reference density ρ0", "kg/m^3", lo=0.0, hi=1e5, lo_open=True)

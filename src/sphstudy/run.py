@@ -26,10 +26,13 @@ DIAGNOSTICS = {
 
 
 def sample_times(end_time: float, rate: float) -> np.ndarray:
-    """Sample times 0, 1/rate, … up to and including ``end_time`` (s)."""
-    n = int(np.floor(end_time * rate + 1e-9))
-    t = np.arange(n + 1) / rate
-    return t if t[-1] >= end_time - 1e-12 else np.append(t, end_time)
+    """Uniform sample times k/rate, k = 0 … ⌈end_time·rate⌉ (s).
+
+    The record ends on the first sample at or after ``end_time``, so the series
+    stay uniformly sampled (the filters need it) and cover the requested time.
+    """
+    n = int(np.ceil(end_time * rate - 1e-9))
+    return np.arange(n + 1) / rate
 
 
 def snapshot_times(end_time: float, interval: float) -> np.ndarray:
@@ -82,6 +85,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None, **overrides) -
     end_time = cfg.end_time if cfg.end_time is not None else scene.end_time
     rate = cfg.sample_rate if cfg.sample_rate is not None else scene.sample_rate
     times = sample_times(end_time, rate)
+    end_time = float(times[-1])
     snaps = snapshot_times(end_time, cfg.snapshot_interval)
     targets = np.union1d(times[1:], snaps)
     wall0 = _time.perf_counter()

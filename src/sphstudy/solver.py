@@ -51,6 +51,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
     return Params(
         h=h, alpha_d=wendland_c2_alpha(h, scene.dimension), rho0=cfg.rho0, c0=c0,
         gamma=cfg.gamma, B=B, p0=cfg.p0, alpha=cfg.alpha,
+        alpha_wall=cfg.alpha if cfg.wall_alpha is None else cfg.wall_alpha,
         beta=cfg.beta, eta2=0.01 * h * h, g=cfg.gravity, cfl=cfg.cfl,
         dt_max=dt_acoustic * 10.0, dt_floor=cfg.dt_floor_ratio * dt_acoustic,
         rho_lo=cfg.rho0 * (1.0 - min(cfg.density_band, 0.999)),

@@ -172,7 +172,8 @@ class Params(NamedTuple):
     gamma: float        # Tait exponent
     B: float            # Tait stiffness c0²ρ0/γ, Pa
     p0: float           # reference (background) pressure, Pa
-    alpha: float        # Monaghan viscosity α
+    alpha: float        # Monaghan viscosity α between fluid particles
+    alpha_wall: float   # Monaghan viscosity α between fluid and wall/body particles
     beta: float         # Monaghan viscosity β
     eta2: float         # 0.01 h², m²
     g: float            # gravity magnitude along −z, m/s²

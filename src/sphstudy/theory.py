@@ -20,3 +20,24 @@ def hydrostatic_pressure(depth, *, rho0: float = 1000.0, g: float = 9.81):
 def dam_break_time(T, *, a: float, g: float = 9.81):
     """Dimensional time t = T / √(2g/a) (s) of the Martin & Moyce time T."""
     return np.asarray(T) / np.sqrt(2.0 * g / a)
+
+
+#: Smiley (1951) run 4: measured maxima along the centre line, Pa (one smaller gauge: 427 kPa).
+SMILEY_RUN4_PEAK_BAND = (3.0e5, 4.0e5)
+
+
+def wagner_peak_pressure(deadrise_deg: float, velocity: float, *, rho0: float = 1000.0) -> float:
+    """Wagner jet-root pressure ½ ρ ċ², ċ = π V / (2 tan β), Pa (357.1 kPa at 10°, 3 m/s)."""
+    c_dot = np.pi * velocity / (2.0 * np.tan(np.radians(deadrise_deg)))
+    return 0.5 * rho0 * c_dot ** 2
+
+
+def wagner_contact_time(x, deadrise_deg: float, velocity: float):
+    """Time (s) at which Wagner's wetted half-width c = πVt/(2 tan β) reaches horizontal ``x`` (m)."""
+    return 2.0 * np.asarray(x, float) * np.tan(np.radians(deadrise_deg)) / (np.pi * velocity)
+
+
+def wagner_force(t, deadrise_deg: float, velocity: float, *, rho0: float = 1000.0):
+    """Wagner vertical force per unit length on the whole wedge, ρ π³ V³ t / (4 tan² β), N/m."""
+    tb = np.tan(np.radians(deadrise_deg))
+    return rho0 * np.pi ** 3 * velocity ** 3 * np.asarray(t, float) / (4.0 * tb * tb)

@@ -120,3 +120,39 @@ def test_free_pitch_spins_a_dry_body_rigidly():
     a = 0.4
     np.testing.assert_allclose(sim.gauge_positions()[0],
                                x0 + [0.05 * np.sin(a), -0.05 * np.cos(a)], atol=1e-12)
+
+
+def _lid_momentum(**solver):
+    # a 4 m lid, its lower face on the calm level of a 2 m wide, 0.2 m deep tank whose side
+    # walls end at that level, slides at 1 m/s for 0.3 s: it covers the tank throughout, so
+    # no edge pushes water and any momentum comes from the tangential wall-fluid terms.
+    # Returns the fluid's x momentum (kg m/s per m of depth)
+    from sphstudy.geometry import box_particles, lattice_block, wall_shell
+    from sphstudy.scenes.base import BodySpec, SceneDescription, frozen_array
+    dx, depth = 0.02, 0.2
+    fluid = lattice_block((0.0, 0.0), (2.0, depth), dx)
+    walls = wall_shell((0.0, 0.0), (2.0, depth), dx, 3)
+    lid = BodySpec(name="lid", local=frozen_array(box_particles((4.0, 3 * dx), dx)),
+                   position=frozen_array([1.0, depth + 1.5 * dx]),
+                   motion=Motion.constant_velocity((1.0, depth + 1.5 * dx), (1.0, 0.0)))
+    scene = SceneDescription(
+        name="lid", dimension=2, spacing=dx, fluid_pos=frozen_array(fluid),
+        fluid_vel=frozen_array(np.zeros_like(fluid)), fluid_depth=frozen_array(depth - fluid[:, 1]),
+        wall_pos=frozen_array(walls), domain_lo=frozen_array([-1.5, -0.1]),
+        domain_hi=frozen_array([3.5, 0.6]), u_max=2.0, end_time=0.3, sample_rate=100.0,
+        bodies=(lid,))
+    sim = Simulation(scene, SolverConfig(progress=False, alpha=0.1, **solver))
+    sim.advance_to(0.3)
+    return float(np.sum(sim.fluid.mass * sim.fluid.vel[:, 0])), sim
+
+
+def test_slip_walls_do_not_drag_the_water_along():
+    # the wall–fluid artificial viscosity acts on tangential sliding as a drag of order
+    # α ρ c0 U; wall_alpha = 0 (slip walls) removes it, leaving the zero-mean pressure noise of
+    # the lid's particle lattice passing over the fluid's (measured: 10.3 against 0.0015
+    # kg m/s per m).  The factor 100 is a clear margin over that noise.
+    dragged, a = _lid_momentum()
+    slipping, b = _lid_momentum(wall_alpha=0.0)
+    assert abs(slipping) < abs(dragged) / 100.0
+    same, c = _lid_momentum(wall_alpha=0.1)            # explicit α equals the default: bitwise
+    np.testing.assert_array_equal(a.fluid.pos, c.fluid.pos)

@@ -59,3 +59,21 @@ def test_library_run_same_as_cli_config():
     ds = sphstudy.run("hydrostatic", spacing=0.1, end_time=0.05, progress=False)
     assert ds.attrs["steps"] > 0 and ds.sizes["particle"] == 100
     assert ds["total_mass"].values[0] == ds["total_mass"].values[-1]
+
+
+@pytest.mark.parametrize("scene,sets", [
+    ("wedge2d", ["deadrise=30", "velocity=5", "spacing=0.02", "ratios=1,2,4",
+                 "correction=shepard", "end_time=0.002"]),
+    ("flat_plate2d", ["pitch=8", "vx=12", "vz=2", "b_over_s=10", "end_time=0.002"]),
+    ("ditching3d", ["pitch=10", "vx=50", "vz=1.5", "spacing=0.05", "end_time=0.0006"]),
+])
+def test_impact_scenes_run_from_the_cli(tmp_path, capsys, scene, sets):
+    out = tmp_path / "run.nc"
+    args = ["run", scene, "--quiet", "--out", str(out)]
+    for s in sets:
+        args += ["--set", s]
+    assert main(args) == 0
+    with xr.open_dataset(out) as ds:
+        assert "p_gauge" in ds and "p_contact" in ds and ds.attrs["scene"] == scene
+    assert main(["scenes", "--describe", scene]) == 0
+    assert "ratios" in capsys.readouterr().out

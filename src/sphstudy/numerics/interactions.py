@@ -83,8 +83,11 @@ def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, prm):
+def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, alpha, prm):
     """Scalar pair terms for one neighbour, independent of the dimension.
+
+    ``alpha`` is the artificial-viscosity α of the pair: prm.alpha between fluid
+    particles, prm.alpha_wall between fluid and wall particles.
 
     Returns (cm, dc, mu, F): dv_i/dt += cm r_ij (cm = −m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij) F),
     dρ_i/dt += dc (= m_j F v_ij·r_ij), |μ_ij| (m/s) for the viscous time step, and the
@@ -96,7 +99,7 @@ def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, 
     mu = 0.0
     if vr < 0.0:
         mu = prm.h * vr / (r2 + prm.eta2)
-        visc = (-prm.alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
+        visc = (-alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
     dc = m_j * f * vr
     cm = -m_j * (pr_i + pr_j + visc) * f
     return cm, dc, -mu, f
@@ -144,7 +147,8 @@ def wall_side_pr(p_i, rho_i, prm):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, rc, dcoef, prm):
+def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, rc, dcoef,
+                 alpha, prm):
     """Σ over the neighbours of a point among one packed particle set (2D).
 
     Returns (ax, az, dρ, μmax) in m/s², kg/m³/s, m/s.
@@ -168,7 +172,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
             if r2 < support2:
                 vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
                 cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, 4], pr_i, pk[j, 5],
-                                                      cs_i, pk[j, 6], pk[j, 7], prm)
+                                                          cs_i, pk[j, 6], pk[j, 7], alpha, prm)
                 ax += cm * rx
                 az += cm * rz
                 dr += dc
@@ -187,7 +191,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy, cz, dims,
-                 rc, dcoef, prm):
+                 rc, dcoef, alpha, prm):
     """Σ over the neighbours of a point among one packed particle set (3D).
 
     Returns (ax, ay, az, dρ, μmax) in m/s², kg/m³/s, m/s.
@@ -216,7 +220,8 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
                 if r2 < support2:
                     vr = (vxi - pk[j, 3]) * rx + (vyi - pk[j, 4]) * ry + (vzi - pk[j, 5]) * rz
                     cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, 6], pr_i,
-                                                          pk[j, 7], cs_i, pk[j, 8], pk[j, 9], prm)
+                                                              pk[j, 7], cs_i, pk[j, 8], pk[j, 9],
+                                                              alpha, prm)
                     ax += cm * rx
                     ay += cm * ry
                     az += cm * rz
@@ -257,10 +262,10 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out):
         cx = cell_coordinate(xi, lo[0], grid.inv_cell, dims[0])
         cz = cell_coordinate(zi, lo[1], grid.inv_cell, dims[1])
         ax, az, dr, mu = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk, grid.f_start,
-                                      cx, cz, dims, rc, prm.delta_coef, prm)
+                                      cx, cz, dims, rc, prm.delta_coef, prm.alpha, prm)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
         bx, bz, bdr, bmu = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk, grid.b_start,
-                                        cx, cz, dims, rc, 0.0, prm)
+                                        cx, cz, dims, rc, 0.0, prm.alpha_wall, prm)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
         drho[i] = dr + bdr
@@ -289,10 +294,11 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out):
         cz = cell_coordinate(zi, lo[2], grid.inv_cell, dims[2])
         ax, ay, az, dr, mu = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, fpk,
                                           grid.f_start, cx, cy, cz, dims, rc, prm.delta_coef,
-                                          prm)
+                                          prm.alpha, prm)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
         bx, by, bz, bdr, bmu = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw, cs_i, bpk,
-                                            grid.b_start, cx, cy, cz, dims, rc, 0.0, prm)
+                                            grid.b_start, cx, cy, cz, dims, rc, 0.0,
+                                            prm.alpha_wall, prm)
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g
@@ -423,7 +429,8 @@ def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
                         rho_f = fpk[j, irho]
                         prw = wall_side_pr(fpk[j, irho + 1] * rho_f * rho_f, rho_f, prm)
                         cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
-                                                            fpk[j, irho + 2], cs_w, m_w, prm)
+                                                               fpk[j, irho + 2], cs_w, m_w,
+                                                               prm.alpha_wall, prm)
                         s = -fpk[j, irho + 3] * cm
                         f0 += s * r0
                         f1 += s * r1

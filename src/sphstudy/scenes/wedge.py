@@ -34,9 +34,9 @@ class WedgeParams:
                                 hi=10.0, lo_open=True)
     spacing: float = spec(0.004, "particle spacing Δx (paper: h = 2 mm, i.e. Δx = 1.33 mm)",
                           "m", lo=0.0, hi=0.1, lo_open=True)
-    tank_half_width: float = spec(1.5, "tank half-width over the wetted half-width at chine "
+    tank_half_width: float = spec(3.0, "tank half-width over the wetted half-width at chine "
                                   "wetting", lo=1.05, hi=20.0)
-    tank_depth: float = spec(1.0, "water depth over the wetted half-width at chine wetting",
+    tank_depth: float = spec(2.0, "water depth over the wetted half-width at chine wetting",
                              lo=0.1, hi=20.0)
     end_margin: float = spec(0.2, "run past the Wagner chine-wetting time by this fraction",
                              lo=0.0, hi=5.0)
@@ -72,7 +72,11 @@ def build_wedge(p: WedgeParams, *, h_over_dx: float) -> SceneDescription:
     ``tank_half_width`` × c_end horizontally and ``tank_depth`` × c_end deep,
     c_end = keel_to_chine cos β being the wetted half-width at chine wetting;
     the free-surface disturbance of the Wagner flow decays as (c/r)², so these
-    multiples set the confinement error.  c0 follows from the jet-root speed
+    multiples set the confinement error.  Measured at Δx = 6 mm with the
+    Rusanov flux: a 1.5 × 1.0 tank put the 10 ms force 2 % high and made the
+    pressure near the keel rise again after 17 ms (to 250 kPa, Wagner: 85 kPa);
+    the default 3 × 2 tank gives the force within 1 % and no late rise, at 2.5
+    times the particles.  c0 follows from the jet-root speed
     ċ = πV/(2 tan β) (u_max = ċ), not from V; the run ends ``end_margin`` after
     the Wagner chine-wetting time.  At t = 0 the keel touches the calm surface
     z = 0.  Spray leaving the domain above the calm level is retired.

@@ -1,0 +1,15 @@
+# sphstudy parameter study: scene × resolution × correction solver runs, Π inside each run.
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/gauges.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/report.smk"
+include: "workflow/rules/benchmark.smk"
+
+
+rule all:
+    input:
+        study_outputs(),

@@ -1,0 +1,142 @@
+"""Study plots (matplotlib, PNG): peak pressure vs Π, time histories, pressure fields,
+gauge vs contact pressure.  Pressures are shown in kPa, times in ms."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from . import theory  # noqa: E402
+
+KPA = 1e-3
+MS = 1e3
+
+
+def reference_band(scene: str, params: dict) -> tuple[float, float, str] | None:
+    """(low, high, label) in Pa of the reference peak pressure drawn on the plots, if any.
+
+    wedge2d: Wagner's jet-root pressure with the ±3 % band of the
+    Zhao–Faltinsen similarity solution; flat_plate2d at Smiley run 4's
+    conditions: the measured 300–400 kPa band.
+    """
+    if scene == "wedge2d":
+        p = theory.wagner_peak_pressure(params["deadrise"], params["velocity"])
+        return 0.97 * p, 1.03 * p, f"Wagner / Zhao–Faltinsen {p * KPA:.0f} kPa ± 3 %"
+    if scene == "flat_plate2d" and params.get("pitch") == 6.0 and params.get("vx") == 13.35:
+        lo, hi = theory.SMILEY_RUN4_PEAK_BAND
+        return lo, hi, "Smiley (1951) run 4, measured maxima"
+    return None
+
+
+def _save(fig, out: str | Path) -> Path:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
+def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Path) -> Path:
+    """Peak gauge pressure vs Π, one panel per filter, a line per resolution × correction."""
+    rows = peaks[(peaks.method == "gauge") & (peaks.gauge == gauge)]
+    filters = list(dict.fromkeys(rows["filter"]))
+    fig, axes = plt.subplots(1, len(filters), figsize=(5.5 * len(filters), 4), squeeze=False,
+                             sharey=True)
+    for ax, flt in zip(axes[0], filters):
+        sub = rows[rows["filter"] == flt]
+        for (res, corr), grp in sub.groupby(["resolution", "correction"]):
+            grp = grp.sort_values("ratio")
+            ax.plot(grp.ratio, grp.peak_pressure_Pa * KPA, marker="o", label=f"{res:g}, {corr}")
+        if band is not None:
+            ax.axhspan(band[0] * KPA, band[1] * KPA, color="0.85", zorder=0, label=band[2])
+        ax.set(xscale="log", xlabel="gauge ratio Π = hg / h", title=f"{gauge}, filter {flt}")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0, 0].set_ylabel("peak pressure (kPa)")
+    axes[0, -1].legend(fontsize=7, title="resolution, correction")
+    return _save(fig, out)
+
+
+def plot_histories(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str,
+                   out: str | Path) -> Path:
+    """The paper's figures 4/5 at one gauge, finest resolution: corrections (Π fixed, raw),
+    Π (first correction, raw) and raw vs ``filter_name`` (first correction, Π fixed)."""
+    res = _finest(ds)
+    g = ds["p_gauge"].sel(resolution=res, gauge=gauge)
+    t = ds.time.values * MS
+    corr0 = str(ds.correction.values[0])
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4), sharey=True)
+    for corr in ds.correction.values:
+        axes[0].plot(t, g.sel(correction=corr, ratio=ratio, filter="raw") * KPA, lw=0.8,
+                     label=str(corr))
+    axes[0].set_title(f"corrections, Π = {ratio:g}, raw")
+    for r in ds.ratio.values:
+        axes[1].plot(t, g.sel(correction=corr0, ratio=r, filter="raw") * KPA, lw=0.8,
+                     label=f"Π = {r:g}")
+    axes[1].set_title(f"gauge ratio, {corr0}, raw")
+    for flt in ("raw", filter_name):
+        axes[2].plot(t, g.sel(correction=corr0, ratio=ratio, filter=flt) * KPA, lw=0.8,
+                     label=flt)
+    axes[2].set_title(f"filtering, {corr0}, Π = {ratio:g}")
+    for ax in axes:
+        ax.set(xlabel="time (ms)")
+        ax.legend(fontsize=7)
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel(f"pressure at {gauge} (kPa), resolution {res:g}")
+    return _save(fig, out)
+
+
+def plot_gauge_vs_contact(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str,
+                          out: str | Path) -> Path:
+    """Gauge pressure against contact force over contact area at the same point (paper fig. 6)."""
+    res = _finest(ds)
+    t = ds.time.values * MS
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for corr in ds.correction.values:
+        sel = dict(resolution=res, correction=corr, filter=filter_name)
+        line, = ax.plot(t, ds["p_gauge"].sel(**sel, gauge=gauge, ratio=ratio) * KPA, lw=0.9,
+                        label=f"p_gauge Π = {ratio:g}, {corr}")
+        ax.plot(t, ds["p_contact"].sel(**sel, segment=gauge) * KPA, lw=0.9, ls="--",
+                color=line.get_color(), label=f"p_contact, {corr}")
+    ax.set(xlabel="time (ms)", ylabel="pressure (kPa)",
+           title=f"{gauge}: gauge vs contact pressure, {filter_name}, resolution {res:g}")
+    ax.legend(fontsize=7)
+    ax.grid(True, alpha=0.3)
+    return _save(fig, out)
+
+
+def plot_pressure_fields(run_files: list[str | Path], *, time: float, out: str | Path) -> Path:
+    """Fluid pressure at the snapshot nearest ``time`` (s), one panel per run (paper fig. 2)."""
+    fig, axes = plt.subplots(len(run_files), 1, figsize=(9, 2.6 * len(run_files)),
+                             squeeze=False)
+    for ax, path in zip(axes[:, 0], run_files):
+        with xr.open_dataset(path) as ds:
+            k = int(np.argmin(np.abs(ds.snapshot_time.values - time)))
+            pos = ds.snapshot_position.values[k]
+            p = ds.snapshot_pressure.values[k] * KPA
+            ts = float(ds.snapshot_time.values[k])
+            corr = ds.attrs["correction"]
+        sc = ax.scatter(pos[:, 0], pos[:, -1], c=p, s=1.0, cmap="viridis",
+                        vmin=0.0, vmax=max(np.percentile(p, 99.5), 1e-3), linewidths=0)
+        ax.set(aspect="equal", title=f"{corr}, t = {ts * MS:.1f} ms", ylabel="z (m)")
+        fig.colorbar(sc, ax=ax, label="p (kPa)", shrink=0.8)
+    axes[-1, 0].set_xlabel("x (m)")
+    return _save(fig, out)
+
+
+def _finest(ds: xr.Dataset) -> float:
+    """The finest resolution value of a study (smallest spacing, largest b/s)."""
+    values = ds.resolution.values
+    return float(values.min() if ds.resolution.attrs.get("units") == "m" else values.max())
+
+
+def scene_params(ds: xr.Dataset) -> dict:
+    """Scene parameters shared by the runs of a study dataset (its ``scene_params``)."""
+    return json.loads(ds.attrs["scene_params"])

@@ -1,0 +1,304 @@
+"""Parameter studies: the sweep table, one run per (scene, resolution, correction), filtering,
+aggregation into one dataset per scene, and the peak table.
+
+The gauge ratio Π is not a sweep axis of solver runs: gauges are passive, so
+every run evaluates all Π of the study at once (its ``ratio`` dimension) and
+the per-Π work happens here, vectorised.  Nothing here knows about Snakemake;
+the workflow calls these functions through thin adapters.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from .config import ConfigError, RunConfig, make_run_config
+from .filters import CFC_CLASSES, butterworth_filter, cfc_filter
+from .output import write_netcdf
+
+#: name of the resolution parameter of each scene (the sweep's ``resolution`` axis)
+RESOLUTION_PARAMETER = {"wedge2d": "spacing", "flat_plate2d": "b_over_s",
+                        "ditching3d": "spacing", "dam_break": "spacing",
+                        "hydrostatic": "spacing"}
+#: units of the resolution parameter
+RESOLUTION_UNITS = {"spacing": "m", "b_over_s": "1"}
+_FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
+
+
+@dataclass(frozen=True, kw_only=True)
+class StudyRun:
+    """One solver run of a study: scene, resolution value, correction and its file stem."""
+
+    scene: str
+    resolution: float
+    correction: str
+
+    @property
+    def run_id(self) -> str:
+        """File stem, e.g. ``spacing0.006_rusanov`` or ``b_over_s50_none``."""
+        return f"{RESOLUTION_PARAMETER[self.scene]}{self.resolution:g}_{self.correction}"
+
+
+def parse_filter(name: str) -> tuple[str, float]:
+    """('raw', 0), ('cfc', CFC class in Hz) or ('butter', cutoff in Hz) from a filter name."""
+    m = _FILTER.match(str(name))
+    if m is None:
+        raise ConfigError(f"field 'filters' = {name!r}: must be raw, cfcN (N one of "
+                          f"{', '.join(map(str, CFC_CLASSES))}) or butterF (cutoff F in Hz)")
+    if m.group(2):
+        cfc = int(m.group(2))
+        if cfc not in CFC_CLASSES:
+            raise ConfigError(f"field 'filters' = {name!r}: CFC must be one of "
+                              f"{', '.join(map(str, CFC_CLASSES))}")
+        return "cfc", float(cfc)
+    if m.group(3):
+        return "butter", float(m.group(3))
+    return "raw", 0.0
+
+
+def study_runs(study: dict) -> list[StudyRun]:
+    """The solver runs of ``study`` (scene × resolution × correction), in a stable order."""
+    return [StudyRun(scene=scene, resolution=float(res), correction=corr)
+            for scene, spec_ in study["scenes"].items()
+            for res in spec_["resolutions"] for corr in study["corrections"]]
+
+
+def study_run_by_id(study: dict, scene: str, run_id: str) -> StudyRun:
+    """The run of ``study`` with this scene and file stem (KeyError if there is none)."""
+    for run in study_runs(study):
+        if run.scene == scene and run.run_id == run_id:
+            return run
+    raise KeyError(f"no run {run_id!r} of scene {scene!r} in the study")
+
+
+def run_config(study: dict, run: StudyRun, *, threads: int | None = None) -> RunConfig:
+    """Validated config of one study run (raises :class:`ConfigError` naming the key)."""
+    scene_spec = study["scenes"][run.scene]
+    overrides = {**scene_spec.get("params", {}),
+                 RESOLUTION_PARAMETER[run.scene]: run.resolution,
+                 "correction": run.correction,
+                 "ratios": tuple(float(r) for r in study["ratios"]),
+                 "progress": False}
+    if threads is not None:
+        overrides["threads"] = threads
+    try:
+        return make_run_config(run.scene, overrides)
+    except ConfigError as exc:
+        raise ConfigError(f"study scene {run.scene!r}: {exc}") from None
+
+
+def check_study(study: dict) -> list[StudyRun]:
+    """Check everything a study needs before any job starts; returns its runs.
+
+    Study structure (keys, types) is the workflow schema's job; this checks the
+    physics: known scenes, a non-empty Π list with Π ≥ 1, known corrections
+    and filters, and every run's full config through :mod:`sphstudy.config`.
+    """
+    for scene in study["scenes"]:
+        if scene not in RESOLUTION_PARAMETER:
+            raise ConfigError(f"field 'scenes' has {scene!r}: must be one of "
+                              f"{', '.join(sorted(RESOLUTION_PARAMETER))}")
+    ratios = study.get("ratios") or []
+    if not ratios:
+        raise ConfigError("field 'ratios' is empty: give at least one gauge ratio Π >= 1")
+    if any(float(r) < 1.0 for r in ratios):
+        raise ConfigError(f"field 'ratios' = {ratios!r}: every Π must be >= 1")
+    for name in study["filters"]:
+        parse_filter(name)
+    runs = study_runs(study)
+    for run in runs:
+        run_config(study, run)
+    return runs
+
+
+def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int) -> Path:
+    """Run one study run with exactly ``threads`` numba threads and write its netCDF file."""
+    from .run import run as run_scene
+
+    ds = run_scene(run_config(study, run, threads=threads))
+    return write_netcdf(ds, out)
+
+
+def _apply_filter(values: np.ndarray, name: str, rate: float) -> np.ndarray:
+    kind, freq = parse_filter(name)
+    if kind == "cfc":
+        return cfc_filter(values, cfc=freq, sample_rate=rate)
+    if kind == "butter":
+        return butterworth_filter(values, cutoff=freq, sample_rate=rate)
+    return np.array(values, dtype=float)
+
+
+def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
+               out: str | Path) -> Path:
+    """Gauge and contact pressures of one run, raw and filtered, on a ``filter`` axis.
+
+    The result carries ``resolution`` and ``correction`` as length-1 dimensions
+    so that the runs of a scene combine by coordinates; Pa throughout.
+    """
+    with xr.open_dataset(run_file) as ds:
+        t = ds.time.values
+        steps = np.diff(t)
+        if np.ptp(steps) > 1e-9 * steps.mean():
+            raise ValueError(f"{run_file}: time samples are not uniform; the filters need them")
+        rate = float(np.round(1.0 / steps.mean(), 6))
+        res_name = RESOLUTION_PARAMETER[ds.attrs["scene"]]
+        data = {}
+        for var in ("p_gauge", "p_contact"):
+            raw = ds[var].values
+            stacked = np.stack([_apply_filter(raw, f, rate) for f in filters])
+            data[var] = (("filter", *ds[var].dims), stacked, dict(ds[var].attrs))
+        data["kernel_sum"] = ds["kernel_sum"]
+        data["segment_area"] = ds["segment_area"]
+        out_ds = xr.Dataset(data, coords={"filter": list(filters), "time": ds.time,
+                                          "ratio": ds.ratio, "gauge": ds.gauge,
+                                          "segment": ds.segment})
+        out_ds = out_ds.expand_dims(resolution=[float(resolution)],
+                                    correction=np.array([ds.attrs["correction"]], object))
+        out_ds["resolution"].attrs.update(units=RESOLUTION_UNITS[res_name],
+                                          long_name=f"resolution parameter {res_name}")
+        out_ds["wall_time"] = (("resolution", "correction"), [[ds.attrs["wall_time_s"]]],
+                               {"units": "s", "long_name": "solver wall time"})
+        out_ds["n_fluid"] = (("resolution", "correction"), [[ds.attrs["n_fluid"]]],
+                             {"units": "1", "long_name": "fluid particles"})
+        params = json.loads(ds.attrs["config"])["params"]
+        params.pop(res_name, None)        # differs between runs; it is the resolution axis
+        out_ds.attrs.update(scene=ds.attrs["scene"], scene_params=json.dumps(params,
+                                                                             sort_keys=True))
+        out_ds = out_ds.load()
+    out_ds["filter"].attrs["long_name"] = "low-pass filter (raw: none; cfcN: SAE J211-1)"
+    return write_netcdf(out_ds, out)
+
+
+def aggregate(files: list[str | Path], *, out: str | Path, history: str) -> Path:
+    """Combine the filtered runs of one scene into ``study.nc`` (lazily, with dask).
+
+    Dimensions resolution × correction × filter × ratio × gauge × time (gauge
+    pressures) and × segment × time (contact pressures); CF attributes; the
+    study config in ``history``.
+    """
+    ds = xr.open_mfdataset([str(f) for f in files], combine="by_coords",
+                           data_vars="minimal", coords="minimal", compat="override",
+                           join="outer", combine_attrs="drop_conflicts")
+    for name in ds.variables:          # the first file's string widths must not truncate
+        if ds[name].dtype.kind in "UO":
+            ds[name].encoding.pop("dtype", None)
+    ds.attrs.update(Conventions="CF-1.8", title=f"sphstudy parameter study, scene "
+                    f"{ds.attrs.get('scene', '?')}", history=history)
+    ds["p_gauge"].attrs.update(units="Pa", long_name="gauge pressure relative to p0 "
+                               "(NaN while dry)")
+    ds["p_contact"].attrs.update(units="Pa", long_name="contact normal force over contact area")
+    try:
+        return write_netcdf(ds.load(), out)
+    finally:
+        ds.close()
+
+
+def _peak_rows(p: np.ndarray, t: np.ndarray, window: float):
+    """Peak value, its time and the mean over ``window`` s after it, per leading index."""
+    flat = p.reshape(-1, p.shape[-1])
+    rows = []
+    for series in flat:
+        if not np.any(np.isfinite(series)):
+            rows.append((np.nan, np.nan, np.nan))
+            continue
+        k = int(np.nanargmax(series))
+        after = series[(t > t[k]) & (t <= t[k] + window)]
+        rows.append((series[k], t[k], np.nanmean(after) if np.any(np.isfinite(after))
+                     else np.nan))
+    return rows
+
+
+def peak_table(ds: xr.Dataset, *, post_window: float) -> pd.DataFrame:
+    """Peak pressure (Pa), its time (s) and the post-peak mean (Pa) over ``post_window`` s.
+
+    One row per resolution, correction, filter and gauge × Π (method 'gauge')
+    or contact panel (method 'contact', ratio NaN).
+    """
+    t = ds.time.values
+    frames = []
+    g = ds["p_gauge"].transpose("resolution", "correction", "filter", "ratio", "gauge", "time")
+    idx = pd.MultiIndex.from_product([g[d].values for d in g.dims[:-1]], names=g.dims[:-1])
+    df = pd.DataFrame(_peak_rows(g.values, t, post_window), index=idx,
+                      columns=["peak_pressure_Pa", "peak_time_s", "post_peak_mean_Pa"])
+    frames.append(df.reset_index().assign(method="gauge"))
+    c = ds["p_contact"].transpose("resolution", "correction", "filter", "segment", "time")
+    idx = pd.MultiIndex.from_product([c[d].values for d in c.dims[:-1]], names=c.dims[:-1])
+    df = pd.DataFrame(_peak_rows(c.values, t, post_window), index=idx,
+                      columns=["peak_pressure_Pa", "peak_time_s", "post_peak_mean_Pa"])
+    frames.append(df.reset_index().rename(columns={"segment": "gauge"})
+                  .assign(method="contact", ratio=np.nan))
+    out = pd.concat(frames, ignore_index=True)
+    out.insert(0, "scene", ds.attrs.get("scene", ""))
+    cols = ["scene", "resolution", "correction", "method", "gauge", "ratio", "filter",
+            "peak_pressure_Pa", "peak_time_s", "post_peak_mean_Pa"]
+    return out[cols]
+
+
+def write_peaks(study_file: str | Path, *, post_window: float, out: str | Path) -> Path:
+    """Write the peak table of a study dataset as CSV."""
+    with xr.open_dataset(study_file) as ds:
+        table = peak_table(ds, post_window=post_window)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out, index=False)
+    return out
+
+
+def history_text(study: dict) -> str:
+    """netCDF ``history`` line: what made the dataset and with which study config."""
+    from . import __version__
+    return f"sphstudy {__version__} study; config: {json.dumps(study, sort_keys=True)}"
+
+
+def warm_up(study: dict, *, threads: int) -> list[str]:
+    """Compile (or load) numba's disk cache for every kernel the study's runs use.
+
+    Runs each (scene, correction) of the study for a few steps at its coarsest
+    resolution, so the fan-out's parallel jobs only load the cache and never
+    compile at the same time.  Returns what was run, one line each.
+    """
+    from .run import run as run_scene
+
+    done = []
+    for scene, spec_ in study["scenes"].items():
+        key = RESOLUTION_PARAMETER[scene]
+        coarse = max(spec_["resolutions"]) if key == "spacing" else min(spec_["resolutions"])
+        for corr in study["corrections"]:
+            run = StudyRun(scene=scene, resolution=float(coarse), correction=corr)
+            cfg = run_config(study, run, threads=threads)
+            short = replace(cfg.solver, end_time=2e-4, sample_rate=1e4, snapshot_interval=0.0)
+            run_scene(RunConfig(scene=scene, params=cfg.params, solver=short))
+            done.append(f"{scene} {key}={coarse:g} {corr}")
+    return done
+
+
+def benchmark_table(records: list[str | Path], runs: list[str | Path], *,
+                    out: str | Path) -> Path:
+    """CSV of every solver run: wall time (Snakemake benchmark), steps, particles, throughput.
+
+    ``particle_steps_per_s`` counts fluid particle-steps per second of the
+    solver's own wall time (compile and I/O excluded); ``job_s`` is the whole
+    job as Snakemake measured it.
+    """
+    rows = []
+    for rec, path in zip(records, runs):
+        bench = pd.read_csv(rec, sep="\t")
+        with xr.open_dataset(path) as ds:
+            a = ds.attrs
+            rows.append({"scene": a["scene"], "run": Path(path).stem,
+                         "correction": a["correction"], "spacing_m": a["spacing"],
+                         "n_fluid": a["n_fluid"], "n_wall": a["n_wall"], "steps": a["steps"],
+                         "threads": a["threads"], "solver_s": a["wall_time_s"],
+                         "job_s": float(bench["s"].iloc[0]),
+                         "max_rss_MB": float(bench["max_rss"].iloc[0]),
+                         "particle_steps_per_s": a["n_fluid"] * a["steps"] / a["wall_time_s"]})
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    pd.DataFrame(rows).to_csv(out, index=False)
+    return out

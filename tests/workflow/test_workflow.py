@@ -1,0 +1,108 @@
+"""The Snakemake study: lint, dry runs of every config, the quick study end to end, reruns."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+def _copy_workflow(tmp: Path) -> Path:
+    for name in ("Snakefile", "config", "workflow"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
+    return tmp
+
+
+def _snakemake(cwd: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run([*SNAKEMAKE, *args], cwd=cwd, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
+    return proc
+
+
+def _write_config(tmp: Path, name: str, **changes) -> str:
+    cfg = yaml.safe_load((tmp / "config" / "quick.yaml").read_text())
+    cfg.update(changes)
+    path = tmp / "config" / name
+    path.write_text(yaml.safe_dump(cfg, sort_keys=True))    # key order differs from quick.yaml
+    return str(path.relative_to(tmp))
+
+
+@pytest.fixture(scope="module")
+def quick_study(tmp_path_factory):
+    tmp = _copy_workflow(tmp_path_factory.mktemp("study"))
+    _snakemake(tmp, "--cores", "2", "--configfile", "config/quick.yaml")
+    return tmp
+
+
+def test_lint_and_dry_runs_of_all_configs(tmp_path):
+    tmp = _copy_workflow(tmp_path)
+    lint = _snakemake(tmp, "--lint")
+    assert "Congratulations" in lint.stdout + lint.stderr
+    for cfg in ("config.yaml", "quick.yaml", "paper.yaml"):
+        _snakemake(tmp, "-n", "--cores", "2", "--configfile", f"config/{cfg}")
+
+
+@pytest.mark.parametrize("changes,key", [
+    ({"scenes": {"wedge3d": {"resolutions": [0.02]}}}, "scenes"),
+    ({"ratios": []}, "ratios"),
+    ({"ratios": [0.5, 2]}, "ratios"),
+    ({"corrections": ["none", "xsph"]}, "correction"),
+])
+def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, changes, key):
+    tmp = _copy_workflow(tmp_path)
+    proc = _snakemake(tmp, "-n", "--configfile", _write_config(tmp, "bad.yaml", **changes),
+                      check=False)
+    assert proc.returncode != 0
+    text = proc.stdout + proc.stderr
+    assert f"'{key}'" in text or f"['{key}']" in text, text[-2000:]
+    assert not (tmp / "results").exists()
+
+
+@pytest.mark.slow
+def test_quick_study_dataset_has_the_documented_structure(quick_study):
+    out = quick_study / "results" / "quick"
+    ds = xr.open_dataset(out / "wedge2d" / "study.nc")
+    assert ds.p_gauge.dims == ("resolution", "correction", "filter", "ratio", "gauge", "time")
+    assert ds.p_contact.dims == ("resolution", "correction", "filter", "segment", "time")
+    assert list(ds.filter.values) == ["raw", "cfc1000"] and list(ds.ratio.values) == [1.0, 2.0]
+    assert sorted(ds.correction.values) == ["none", "rusanov"]
+    np.testing.assert_allclose(sorted(ds.resolution.values), [0.015, 0.02])
+    assert ds.p_gauge.attrs["units"] == "Pa" and ds.time.attrs["units"] == "s"
+    assert ds.resolution.attrs["units"] == "m" and ds.attrs["Conventions"] == "CF-1.8"
+    assert "quick" in ds.attrs["history"] or "wedge2d" in ds.attrs["history"]
+    # NaN exactly where the gauge is dry (kernel sum below the dry threshold, 0.1)
+    dry = ds.kernel_sum.transpose("resolution", "correction", "ratio", "gauge", "time") < 0.1
+    for flt in ds.filter.values:
+        np.testing.assert_array_equal(np.isnan(ds.p_gauge.sel(filter=flt).values), dry.values)
+    peaks = (out / "wedge2d" / "peaks.csv").read_text().splitlines()
+    assert peaks[0].startswith("scene,resolution,correction,method,gauge,ratio,filter,"
+                               "peak_pressure_Pa,peak_time_s,post_peak_mean_Pa")
+    assert len(peaks) - 1 == 2 * 2 * 2 * (2 * 3 + 3)      # res × corr × filter × (Π×gauge + panels)
+    for png in ("peaks_vs_ratio_P1", "histories_P1", "gauge_vs_contact_P1", "pressure_fields"):
+        assert (out / "wedge2d" / "plots" / f"{png}.png").stat().st_size > 10_000
+    assert (out / "benchmarks.csv").read_text().count("\n") == 1 + 2 * 2 + 2
+
+
+@pytest.mark.slow
+def test_changing_filters_or_report_reruns_no_solver_job(quick_study):
+    for name, changes in (("filters.yaml", {"filters": ["raw", "cfc600"]}),
+                          ("report.yaml", {"report": {"ratio": 1, "filter": "raw",
+                                                      "gauges": {"wedge2d": ["P2"],
+                                                                 "flat_plate2d": ["xi0.40"]},
+                                                      "snapshot_time": {"wedge2d": 0.006,
+                                                                        "flat_plate2d": 0.01}}})):
+        dry = _snakemake(quick_study, "-n", "--cores", "2", "--configfile",
+                         _write_config(quick_study, name, **changes)).stdout
+        table = dry.split("Job stats:")[1].split("total")[0].splitlines()[3:]
+        jobs = [line.split()[0] for line in table if line.strip()]
+        assert "simulate" not in jobs and "warm_up" not in jobs, dry[-1500:]
+        assert jobs, dry[-1500:]

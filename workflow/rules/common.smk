@@ -1,0 +1,56 @@
+# Config validation and the sweep table.  The schema checks the study's structure;
+# sphstudy.study.check_study checks the physics (scenes, Π, corrections, every run's
+# config) so that a bad value fails here, before any job starts, naming the key.
+import json
+
+from snakemake.utils import min_version, validate
+
+from sphstudy.config import ConfigError
+from sphstudy.study import RESOLUTION_PARAMETER, check_study
+
+min_version("8.0")
+
+
+validate(config, "../schemas/config.schema.yaml")
+try:
+    RUNS = check_study(config)
+except ConfigError as exc:
+    raise ValueError(f"invalid study config: {exc}") from None
+
+OUT = config["out"]
+RUN_BY_ID = {(r.scene, r.run_id): r for r in RUNS}
+SCENES = list(config["scenes"])
+WARM = f"{OUT}/logs/numba_warm_up.txt"
+# what the solver runs depend on, as canonical JSON: key order or filter/report edits in
+# the config never look like a parameter change to Snakemake
+SOLVER_STUDY = json.dumps({k: config[k] for k in ("scenes", "corrections", "ratios")},
+                          sort_keys=True)
+
+
+def run_ids(scene):
+    return [r.run_id for r in RUNS if r.scene == scene]
+
+
+def study_run(wildcards):
+    return RUN_BY_ID[(wildcards.scene, wildcards.run_id)]
+
+
+def report_gauges(scene):
+    return config["report"]["gauges"][scene]
+
+
+def study_outputs():
+    out = [f"{OUT}/benchmarks.csv"]
+    for scene in SCENES:
+        out += [f"{OUT}/{scene}/study.nc", f"{OUT}/{scene}/peaks.csv",
+                f"{OUT}/{scene}/plots/pressure_fields.png"]
+        for g in report_gauges(scene):
+            out += [f"{OUT}/{scene}/plots/peaks_vs_ratio_{g}.png",
+                    f"{OUT}/{scene}/plots/histories_{g}.png",
+                    f"{OUT}/{scene}/plots/gauge_vs_contact_{g}.png"]
+    return out
+
+
+def finest(scene):
+    values = config["scenes"][scene]["resolutions"]
+    return float(min(values) if RESOLUTION_PARAMETER[scene] == "spacing" else max(values))

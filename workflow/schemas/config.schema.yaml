@@ -1,0 +1,70 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Structure of a sphstudy parameter study.  Physics ranges (resolutions, Π >= 1,
+  scene parameters, solver settings) are checked by sphstudy.config through
+  sphstudy.study.check_study, which names the offending key.
+type: object
+required: [out, threads, scenes, corrections, ratios, filters, report, peaks]
+additionalProperties: false
+properties:
+  out:
+    type: string
+    description: folder for all results
+  threads:
+    type: integer
+    minimum: 1
+    description: numba threads of each solver job (Snakemake runs cores / threads at once)
+  scenes:
+    type: object
+    minProperties: 1
+    description: scene name -> its resolutions and fixed parameters
+    additionalProperties:
+      type: object
+      required: [resolutions]
+      additionalProperties: false
+      properties:
+        resolutions:
+          type: array
+          minItems: 1
+          items: {type: number}
+          description: values of the scene's resolution parameter (spacing in m, or b_over_s)
+        params:
+          type: object
+          description: scene parameters and solver settings fixed for all runs of the scene
+  corrections:
+    type: array
+    minItems: 1
+    items: {type: string}
+  ratios:
+    type: array
+    minItems: 1
+    items: {type: number}
+    description: gauge size ratios Π = hg / h, all evaluated inside every run
+  filters:
+    type: array
+    minItems: 1
+    items: {type: string}
+    contains: {const: raw}
+    description: raw, cfc60/180/600/1000 (SAE J211-1) or butterF (Butterworth, F Hz)
+  report:
+    type: object
+    required: [ratio, filter, gauges, snapshot_time]
+    additionalProperties: false
+    properties:
+      ratio: {type: number}
+      filter: {type: string}
+      gauges:
+        type: object
+        additionalProperties: {type: array, minItems: 1, items: {type: string}}
+      snapshot_time:
+        type: object
+        additionalProperties: {type: number}
+  peaks:
+    type: object
+    required: [post_window]
+    additionalProperties: false
+    properties:
+      post_window:
+        type: number
+        exclusiveMinimum: 0
+        description: s after the peak over which the post-peak mean is taken

@@ -1,0 +1,8 @@
+"""Adapter: peak table of a scene's study dataset (rule peaks)."""
+import contextlib
+
+from sphstudy.study import write_peaks
+
+with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
+    write_peaks(snakemake.input[0], post_window=snakemake.params.post_window,
+                out=snakemake.output[0])

@@ -1,0 +1,8 @@
+"""Adapter: pressure field snapshots of the finest runs, one per correction (rule plot_fields)."""
+import contextlib
+
+from sphstudy.report import plot_pressure_fields
+
+with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
+    plot_pressure_fields(list(snakemake.input), time=float(snakemake.params.time),
+                         out=snakemake.output[0])
