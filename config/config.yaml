@@ -4,6 +4,7 @@
 # laptop; config/paper.yaml has the paper's.
 out: results
 threads: 1                  # numba threads per solver job: with --cores 2, two jobs at once
+checkpoint_every: 300       # s of wall time between solver checkpoints (a killed job resumes)
 scenes:
   wedge2d:                  # resolution: particle spacing, m
     resolutions: [0.01, 0.008, 0.006]

@@ -3,6 +3,7 @@
 # Hours to days on a workstation; meant for a cluster (workflow/profiles/slurm).
 out: results/paper
 threads: 16
+checkpoint_every: 300
 scenes:
   wedge2d:
     resolutions: [0.004, 0.002, 0.0013333]

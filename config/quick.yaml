@@ -1,6 +1,7 @@
 # A couple of minutes: the workflow test's study (coarse, short, two corrections).
 out: results/quick
 threads: 1
+checkpoint_every: 300
 scenes:
   wedge2d:
     resolutions: [0.02, 0.015]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from .config import ConfigError, SolverConfig, describe
 
@@ -29,10 +30,16 @@ def _cmd_run(args) -> int:
     if args.quiet:
         overrides["progress"] = "false"
     config = make_run_config(args.scene, overrides)
-    ds = run(config)
+    if args.resume and not args.checkpoint:
+        raise ConfigError("field 'resume': needs --checkpoint FILE to resume from")
+    ds = run(config, checkpoint=args.checkpoint, resume=args.resume,
+             checkpoint_wall=args.checkpoint_every,
+             checkpoint_sim=args.checkpoint_sim)
     write_netcdf(ds, args.out)
     if args.vtk:
         write_vtk(ds, args.vtk)
+    if args.checkpoint:
+        Path(args.checkpoint).unlink(missing_ok=True)     # the run is complete
     print(f"wrote {args.out}: {ds.attrs['n_fluid']} fluid particles, {ds.attrs['steps']} steps, "
           f"{ds.attrs['wall_time_s']:.1f} s wall")
     return 0
@@ -72,6 +79,14 @@ def build_parser() -> argparse.ArgumentParser:
     p_run.add_argument("--out", required=True, help="output netCDF file (.nc)")
     p_run.add_argument("--vtk", help="folder for VTK (.vtu) particle snapshots")
     p_run.add_argument("--quiet", action="store_true", help="no progress bar")
+    p_run.add_argument("--checkpoint", metavar="FILE.npz",
+                       help="write checkpoints of the complete run state to this file")
+    p_run.add_argument("--checkpoint-every", type=float, default=600.0, metavar="SECONDS",
+                       help="wall-clock seconds between checkpoints (default 600)")
+    p_run.add_argument("--checkpoint-sim", type=float, default=None, metavar="SECONDS",
+                       help="also checkpoint after this much simulated time")
+    p_run.add_argument("--resume", action="store_true",
+                       help="continue from --checkpoint if it exists (bitwise, same threads)")
     p_run.set_defaults(func=_cmd_run)
     p_sc = sub.add_parser("scenes", help="list scenes or describe one")
     p_sc.add_argument("--describe", metavar="NAME")
@@ -80,7 +95,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point; exit status 0 ok, 2 bad input, 3 diverged run (no output written)."""
+    """Entry point; exit status 0 ok, 2 bad input, 3 diverged run (no output written),
+    4 unusable checkpoint (truncated, corrupted or of another run; nothing written)."""
+    from .checkpoint import CheckpointError
     from .diagnostics import SimulationDiverged
 
     args = build_parser().parse_args(argv)
@@ -92,6 +109,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationDiverged as exc:
         print(f"sphstudy: {exc}", file=sys.stderr)
         return 3
+    except CheckpointError as exc:
+        print(f"sphstudy: error: {exc}", file=sys.stderr)
+        return 4
 
 
 if __name__ == "__main__":

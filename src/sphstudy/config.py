@@ -157,14 +157,18 @@ class RunConfig:
                            "solver": dataclasses.asdict(self.solver)}, sort_keys=True)
 
 
-def _parse(text: str, default: Any, name: str, meta: dict) -> Any:
-    """Convert a CLI string to the type of the field's default."""
+def _parse(text: str, default: Any, name: str, meta: dict, *, integer: bool = False) -> Any:
+    """Convert a CLI string to the type of the field (``integer``: an int field)."""
     if not isinstance(text, str):
+        if integer and isinstance(text, float) and text.is_integer():
+            return int(text)
         return text
     t = text.strip()
     try:
         if t.lower() in ("", "none", "null") and meta["optional"]:
             return None
+        if integer:
+            return int(t)
         if isinstance(default, bool) or meta["choices"] == (True, False):
             if t.lower() in ("true", "1", "yes", "on"):
                 return True
@@ -206,7 +210,8 @@ def make_run_config(scene: str, overrides: dict[str, Any] | None = None) -> RunC
             close = difflib.get_close_matches(key, list(scene_fields) + list(solver_fields), n=3)
             hint = f"; did you mean {', '.join(repr(c) for c in close)}?" if close else ""
             raise ConfigError(f"unknown field '{key}' for scene '{scene}'{hint}")
-        parsed = _parse(value, target.default, key, target.metadata)
+        parsed = _parse(value, target.default, key, target.metadata,
+                        integer=str(target.type).split("|")[0].strip() == "int")
         (scene_kw if key in scene_fields else solver_kw)[key] = parsed
     # a scene may recommend solver settings (e.g. more viscosity for impacts);
     # explicit overrides win

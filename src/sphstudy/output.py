@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
 from pathlib import Path
@@ -11,19 +12,31 @@ import numpy as np
 import xarray as xr
 
 
-def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename)."""
+@contextlib.contextmanager
+def atomic_output(path: str | os.PathLike):
+    """Yield a temporary path beside ``path`` (same suffix); rename it to ``path`` on success.
+
+    A writer killed or failing inside the block leaves no file under the final
+    name, so nothing that looks complete is ever half written.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}",
+                               dir=path.parent)
     os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        yield Path(tmp)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    return path
+
+
+def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename)."""
+    with atomic_output(path) as tmp:
+        ds.to_netcdf(tmp, engine="netcdf4")
+    return Path(path)
 
 
 def write_vtk(ds: xr.Dataset, folder: str | os.PathLike) -> list[Path]:
@@ -46,6 +59,7 @@ def write_vtk(ds: xr.Dataset, folder: str | os.PathLike) -> list[Path]:
             "velocity": vel, "pressure": ds["snapshot_pressure"].values[k].astype(np.float64),
             "density": ds["snapshot_density"].values[k].astype(np.float64)})
         path = folder / f"{ds.attrs['scene']}_{k:05d}.vtu"
-        mesh.write(path)
+        with atomic_output(path) as tmp:
+            mesh.write(tmp, file_format="vtu")
         paths.append(path)
     return paths

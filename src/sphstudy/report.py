@@ -15,6 +15,7 @@ import pandas as pd  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from . import theory  # noqa: E402
+from .output import atomic_output  # noqa: E402
 
 KPA = 1e-3
 MS = 1e3
@@ -37,11 +38,10 @@ def reference_band(scene: str, params: dict) -> tuple[float, float, str] | None:
 
 
 def _save(fig, out: str | Path) -> Path:
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110, bbox_inches="tight")
+    with atomic_output(out) as tmp:
+        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
     plt.close(fig)
-    return out
+    return Path(out)
 
 
 def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Path) -> Path:

@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 import time as _time
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
 from tqdm.auto import tqdm
 
 from . import __version__
-from .config import RunConfig, make_run_config
+from .checkpoint import load_checkpoint, restore_simulation, save_checkpoint
+from .config import ConfigError, RunConfig, make_run_config
 from .diagnostics import sample_diagnostics
 from .scenes import build_scene
-from .solver import Simulation, set_threads
+from .solver import Simulation, set_threads, sound_speed
 
 DIAGNOSTICS = {
     "kinetic_energy": ("J (J/m in 2D)", "kinetic energy of the fluid"),
@@ -23,6 +25,18 @@ DIAGNOSTICS = {
     "dt": ("s", "last time step"),
     "retired": ("1", "spray particles retired after leaving the domain above spray_z"),
 }
+
+
+def check_sample_rate(rate: float, dt_acoustic: float) -> None:
+    """Refuse a sample rate (Hz) whose period is below the acoustic time step (s).
+
+    Samples land exactly on their times, so a faster rate would only shorten
+    steps: the samples would not resolve anything the time step does not.
+    """
+    if 1.0 / rate < dt_acoustic:
+        raise ConfigError(f"field 'sample_rate' = {rate!r}: above what the time step "
+                          f"resolves (acoustic dt = {dt_acoustic:.3g} s); must be <= "
+                          f"{1.0 / dt_acoustic:.4g} Hz")
 
 
 def sample_times(end_time: float, rate: float) -> np.ndarray:
@@ -51,7 +65,10 @@ def _snapshot(sim: Simulation) -> dict[str, np.ndarray]:
             "density": sim.by_id(f.rho).astype(np.float32)}
 
 
-def run(config: RunConfig | str, *, progress: bool | None = None, **overrides) -> xr.Dataset:
+def run(config: RunConfig | str, *, progress: bool | None = None,
+        checkpoint: str | None = None, checkpoint_wall: float = 600.0,
+        checkpoint_sim: float | None = None, resume: bool = False,
+        **overrides) -> xr.Dataset:
     """Run one simulation and return its results.
 
     Parameters
@@ -61,6 +78,15 @@ def run(config: RunConfig | str, *, progress: bool | None = None, **overrides) -
         settings are given as keyword ``overrides`` (e.g. ``spacing=0.01``).
     progress : bool, optional
         Show the tqdm progress bar; default from ``config.solver.progress``.
+    checkpoint : str, optional
+        File (``.npz``) for checkpoints of the complete run state, written
+        atomically at a sample time once ``checkpoint_wall`` seconds of wall
+        time or ``checkpoint_sim`` seconds of simulated time have passed since
+        the last one.  Not part of the result.
+    resume : bool
+        Continue from ``checkpoint`` if it exists (bit for bit as if the run had
+        not stopped, with the same thread count); a missing file starts afresh,
+        an unusable one raises :class:`~sphstudy.checkpoint.CheckpointError`.
 
     Returns
     -------
@@ -84,31 +110,83 @@ def run(config: RunConfig | str, *, progress: bool | None = None, **overrides) -
     scene = build_scene(config.scene, config.params, h_over_dx=cfg.h_factor)
     end_time = cfg.end_time if cfg.end_time is not None else scene.end_time
     rate = cfg.sample_rate if cfg.sample_rate is not None else scene.sample_rate
+    check_sample_rate(rate, cfg.cfl * cfg.h_factor * scene.spacing / sound_speed(cfg, scene.u_max))
     times = sample_times(end_time, rate)
     end_time = float(times[-1])
     snaps = snapshot_times(end_time, cfg.snapshot_interval)
     targets = np.union1d(times[1:], snaps)
     wall0 = _time.perf_counter()
     sim = Simulation(scene, cfg)
-    records = [sample_diagnostics(sim)]
-    loads = [sample_loads(sim, cfg)]
-    snapshots = []
+    log = _RunLog()
+    log.sample(sim, cfg)
+    first, wall_before = 0, 0.0
+    if resume and checkpoint is not None and Path(checkpoint).exists():
+        header, arrays, recorded = load_checkpoint(checkpoint, config_json=config.to_json())
+        restore_simulation(sim, header, arrays)
+        log = _RunLog.from_arrays(recorded)
+        first, wall_before = int(header["meta"]["next_target"]), float(header["meta"]["wall_s"])
+    last_ckpt_wall, last_ckpt_t = _time.perf_counter(), sim.t
     show = cfg.progress if progress is None else progress
-    with tqdm(total=float(end_time), disable=not show, unit="s", unit_scale=False,
+    with tqdm(total=float(end_time), initial=float(sim.t), disable=not show, unit="s",
+              unit_scale=False,
               bar_format="{l_bar}{bar}| {n:.4g}/{total:.4g} s [{elapsed}<{remaining}{postfix}]",
               desc=f"{scene.name} N={scene.n_fluid}") as bar:
-        for t in targets:
+        for k in range(first, targets.size):
+            t = targets[k]
             steps = sim.advance_to(t)
             if np.any(np.isclose(times, t, rtol=0, atol=1e-12)):
-                records.append(sample_diagnostics(sim))
-                loads.append(sample_loads(sim, cfg))
+                log.sample(sim, cfg)
             if np.any(np.isclose(snaps, t, rtol=0, atol=1e-12)):
-                snapshots.append(_snapshot(sim))
+                log.snapshots.append(_snapshot(sim))
             bar.update(float(t) - bar.n)
             bar.set_postfix(steps=sim.steps, last=steps, refresh=False)
-    wall = _time.perf_counter() - wall0
-    ds = _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads)
-    return ds.merge(_loads_dataset(scene, sim, loads, times))
+            now = _time.perf_counter()
+            due = (now - last_ckpt_wall >= checkpoint_wall
+                   or (checkpoint_sim is not None and sim.t - last_ckpt_t >= checkpoint_sim))
+            if checkpoint is not None and due and k + 1 < targets.size:
+                save_checkpoint(checkpoint, sim, config_json=config.to_json(),
+                                recorded=log.to_arrays(),
+                                meta={"next_target": k + 1,
+                                      "wall_s": wall_before + now - wall0})
+                last_ckpt_wall, last_ckpt_t = _time.perf_counter(), sim.t
+    wall = wall_before + _time.perf_counter() - wall0
+    ds = _dataset(config, scene, sim, times, log.records, snaps, log.snapshots, wall, threads)
+    return ds.merge(_loads_dataset(scene, sim, log.loads, times))
+
+
+class _RunLog:
+    """What a run has recorded so far: diagnostics, loads and snapshots, as lists of dicts."""
+
+    def __init__(self):
+        self.records, self.loads, self.snapshots = [], [], []
+
+    def sample(self, sim: Simulation, cfg) -> None:
+        self.records.append(sample_diagnostics(sim))
+        self.loads.append(sample_loads(sim, cfg))
+
+    def to_arrays(self) -> dict[str, np.ndarray]:
+        """Stacked arrays (prefix records./loads./snap.) for a checkpoint."""
+        out = {}
+        for prefix, rows in (("records", self.records), ("loads", self.loads),
+                             ("snap", self.snapshots)):
+            out[f"{prefix}"] = np.array(len(rows))
+            for key in (rows[0] if rows else {}):
+                out[f"{prefix}.{key}"] = np.stack([np.asarray(r[key]) for r in rows])
+        return out
+
+    @classmethod
+    def from_arrays(cls, arrays: dict[str, np.ndarray]) -> "_RunLog":
+        log = cls()
+        for prefix, rows in (("records", log.records), ("loads", log.loads),
+                             ("snap", log.snapshots)):
+            keys = [k[len(prefix) + 1:] for k in arrays if k.startswith(prefix + ".")]
+            for i in range(int(arrays[prefix])):
+                row = {key: arrays[f"{prefix}.{key}"][i] for key in keys}
+                if prefix == "records":
+                    row = {key: value.item() if value.ndim == 0 else value
+                           for key, value in row.items()}
+                rows.append(row)
+        return log
 
 
 def sample_loads(sim: Simulation, cfg) -> dict[str, np.ndarray]:

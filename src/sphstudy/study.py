@@ -20,7 +20,7 @@ import xarray as xr
 
 from .config import ConfigError, RunConfig, make_run_config
 from .filters import CFC_CLASSES, butterworth_filter, cfc_filter
-from .output import write_netcdf
+from .output import atomic_output, write_netcdf
 
 #: name of the resolution parameter of each scene (the sweep's ``resolution`` axis)
 RESOLUTION_PARAMETER = {"wedge2d": "spacing", "flat_plate2d": "b_over_s",
@@ -117,12 +117,24 @@ def check_study(study: dict) -> list[StudyRun]:
     return runs
 
 
-def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int) -> Path:
-    """Run one study run with exactly ``threads`` numba threads and write its netCDF file."""
+def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int,
+             checkpoint_every: float = 600.0) -> Path:
+    """Run one study run with exactly ``threads`` numba threads and write its netCDF file.
+
+    While it runs, the complete state is checkpointed every ``checkpoint_every``
+    wall seconds to ``<out>.ckpt.npz``; a run that was killed resumes from there
+    (bit for bit) when started again.  The checkpoint is removed once the run
+    file is written.
+    """
     from .run import run as run_scene
 
-    ds = run_scene(run_config(study, run, threads=threads))
-    return write_netcdf(ds, out)
+    out = Path(out)
+    checkpoint = out.with_name(out.name + ".ckpt.npz")
+    ds = run_scene(run_config(study, run, threads=threads), checkpoint=str(checkpoint),
+                   checkpoint_wall=checkpoint_every, resume=True)
+    path = write_netcdf(ds, out)
+    checkpoint.unlink(missing_ok=True)
+    return path
 
 
 def _apply_filter(values: np.ndarray, name: str, rate: float) -> np.ndarray:
@@ -244,10 +256,9 @@ def write_peaks(study_file: str | Path, *, post_window: float, out: str | Path) 
     """Write the peak table of a study dataset as CSV."""
     with xr.open_dataset(study_file) as ds:
         table = peak_table(ds, post_window=post_window)
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(out, index=False)
-    return out
+    with atomic_output(out) as tmp:
+        table.to_csv(tmp, index=False)
+    return Path(out)
 
 
 def history_text(study: dict) -> str:
@@ -298,7 +309,6 @@ def benchmark_table(records: list[str | Path], runs: list[str | Path], *,
                          "job_s": float(bench["s"].iloc[0]),
                          "max_rss_MB": float(bench["max_rss"].iloc[0]),
                          "particle_steps_per_s": a["n_fluid"] * a["steps"] / a["wall_time_s"]})
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    pd.DataFrame(rows).to_csv(out, index=False)
-    return out
+    with atomic_output(out) as tmp:
+        pd.DataFrame(rows).to_csv(tmp, index=False)
+    return Path(out)

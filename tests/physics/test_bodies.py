@@ -156,3 +156,24 @@ def test_slip_walls_do_not_drag_the_water_along():
     assert abs(slipping) < abs(dragged) / 100.0
     same, c = _lid_momentum(wall_alpha=0.1)            # explicit α equals the default: bitwise
     np.testing.assert_array_equal(a.fluid.pos, c.fluid.pos)
+
+
+@pytest.mark.slow
+def test_wedge_half_model_matches_full_model():
+    # symmetry plane against the full wedge, 15 mm spacing, Rusanov: the CFC 1000 peak of
+    # the Π = 2 gauge at P2 (wetted at 11 ms) agrees within 5 % (issue 5; measured at 8 mm:
+    # 329 vs 328 kPa); the vertical force (per unit depth, half model doubled) within 3 %
+    import sphstudy
+    from sphstudy.filters import cfc_filter
+
+    peaks, forces = [], []
+    for symmetric in (True, False):
+        ds = sphstudy.run("wedge2d", spacing=0.015, end_time=0.013, ratios="2",
+                          correction="rusanov", symmetric=symmetric, progress=False)
+        p = cfc_filter(ds.p_gauge.sel(gauge="P2", ratio=2.0).values, cfc=1000,
+                       sample_rate=20000.0)
+        peaks.append(np.nanmax(p))
+        fz = ds.body_force.sel(body="wedge", axis="z").values[-1]
+        forces.append(2 * fz if symmetric else fz)
+    assert peaks[0] == pytest.approx(peaks[1], rel=0.05)
+    assert forces[0] == pytest.approx(forces[1], rel=0.03)

@@ -64,6 +64,7 @@ def test_flat_plate_geometry_motion_and_panels():
     assert sc.u_max == pytest.approx(13.35 + 1.77 / np.tan(np.radians(6.0)))
     # ends past geometric submersion: the leading edge has reached the calm level
     assert 1.77 * sc.end_time >= 1.524 * np.sin(np.radians(6.0))
+    assert cfg.solver.wall_alpha == 0.0 and cfg.solver.alpha == 0.1   # slip walls recommended
     free = make_run_config("flat_plate2d", {"b_over_s": "20", "vertical": "free"})
     m = build_scene("flat_plate2d", free.params, h_over_dx=1.5).bodies[0].motion
     assert m.kind == "dynamic" and m.free == (False, True, False)

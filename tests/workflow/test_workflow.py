@@ -106,3 +106,10 @@ def test_changing_filters_or_report_reruns_no_solver_job(quick_study):
         jobs = [line.split()[0] for line in table if line.strip()]
         assert "simulate" not in jobs and "warm_up" not in jobs, dry[-1500:]
         assert jobs, dry[-1500:]
+
+
+@pytest.mark.slow
+def test_html_report_of_the_quick_study(quick_study):
+    report = quick_study / "report.html"
+    _snakemake(quick_study, "--configfile", "config/quick.yaml", "--report", str(report))
+    assert report.stat().st_size > 100_000

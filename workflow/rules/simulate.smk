@@ -8,7 +8,7 @@ rule warm_up:
         WARM,
     params:
         study=SOLVER_STUDY,
-    threads: workflow.cores
+    threads: config["threads"]
     log:
         f"{OUT}/logs/numba_warm_up.log",
     conda:

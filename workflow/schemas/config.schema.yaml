@@ -4,7 +4,7 @@ description: >
   scene parameters, solver settings) are checked by sphstudy.config through
   sphstudy.study.check_study, which names the offending key.
 type: object
-required: [out, threads, scenes, corrections, ratios, filters, report, peaks]
+required: [out, threads, checkpoint_every, scenes, corrections, ratios, filters, report, peaks]
 additionalProperties: false
 properties:
   out:
@@ -14,6 +14,10 @@ properties:
     type: integer
     minimum: 1
     description: numba threads of each solver job (Snakemake runs cores / threads at once)
+  checkpoint_every:
+    type: number
+    exclusiveMinimum: 0
+    description: wall seconds between checkpoints of a solver job (a killed job resumes)
   scenes:
     type: object
     minProperties: 1

@@ -7,5 +7,6 @@ from sphstudy.study import simulate, study_run_by_id
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     study = json.loads(snakemake.params.study)
     run = study_run_by_id(study, snakemake.wildcards.scene, snakemake.params.run)
-    path = simulate(study, run, out=snakemake.output[0], threads=snakemake.threads)
+    path = simulate(study, run, out=snakemake.output[0], threads=snakemake.threads,
+                    checkpoint_every=float(snakemake.config["checkpoint_every"]))
     print(f"wrote {path} with {snakemake.threads} threads", file=log)

@@ -56,6 +56,12 @@ class WedgeParams:
         if self.keel_to_chine / self.spacing < 20:
             raise ConfigError(f"field 'spacing' = {self.spacing!r}: must resolve the face with "
                               f"at least 20 particles, i.e. <= {self.keel_to_chine / 20} m")
+        c_end = self.keel_to_chine * math.cos(math.radians(self.deadrise))
+        sink = (1.0 + self.end_margin) * self.velocity * wagner_chine_time(self)
+        if self.tank_depth * c_end < sink + 4 * self.spacing:
+            raise ConfigError(f"field 'tank_depth' = {self.tank_depth!r}: the keel sinks "
+                              f"{sink:.3g} m by the end, so the wedge would hit the tank bottom; "
+                              f"must be >= {(sink + 4 * self.spacing) / c_end:.3g}")
 
 
 def wagner_chine_time(p: WedgeParams) -> float:
