@@ -1,5 +1,9 @@
 # sphstudy parameter study: scene × resolution × correction solver runs, Π inside each run.
-configfile: "config/config.yaml"
+# the default study, unless --configfile names another (which then replaces it instead of
+# being merged into it key by key)
+if not workflow.overwrite_configfiles:
+
+    configfile: "config/config.yaml"
 
 
 include: "workflow/rules/common.smk"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .state import (STATUS_DENSITY_BAND, STATUS_LEFT_DOMAIN, STATUS_NAMES,
@@ -58,8 +60,10 @@ def sample_diagnostics(sim) -> dict[str, float]:
     max |v| m/s, min/max density kg/m³, last Δt s, retired spray particles."""
     f = sim.fluid
     v2 = np.einsum("ij,ij->i", f.vel, f.vel)
-    return {"kinetic_energy": 0.5 * float(np.dot(f.mass, v2)),
-            "total_mass": float(f.mass.sum()),
+    # exactly rounded sums: numpy's SIMD reductions depend on the arrays' memory
+    # alignment, so they could differ in the last bit between two identical runs
+    return {"kinetic_energy": 0.5 * math.fsum(f.mass * v2),
+            "total_mass": math.fsum(f.mass),
             "max_speed": float(np.sqrt(v2.max())) if v2.size else 0.0,
             "min_density": float(f.rho.min()), "max_density": float(f.rho.max()),
             "dt": float(sim.dt), "retired": float(np.count_nonzero(f.mass == 0.0))}

@@ -3,9 +3,11 @@ drives the compiled time loop between sample times."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numba
+
 import numpy as np
 
 from .config import SolverConfig
@@ -178,7 +180,8 @@ class Simulation:
         """(segments,) Pa: −(Σ force on the segment's particles) · n / area."""
         out = np.empty(len(self.scene.segments))
         for i, (seg, members) in enumerate(zip(self.scene.segments, self.segment_members)):
-            force = self.boundary.force[members].sum(axis=0)
+            # exactly rounded (alignment-independent, hence bitwise reproducible)
+            force = np.array([math.fsum(col) for col in self.boundary.force[members].T])
             normal = self.to_world(seg.body, np.asarray(seg.normal, float), vector=True)[0]
             out[i] = -float(force @ normal) / seg.area
         return out

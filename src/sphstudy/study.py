@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -130,6 +131,8 @@ def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int,
 
     out = Path(out)
     checkpoint = out.with_name(out.name + ".ckpt.npz")
+    if checkpoint.exists():
+        print(f"resuming from checkpoint {checkpoint}", file=sys.stderr)
     ds = run_scene(run_config(study, run, threads=threads), checkpoint=str(checkpoint),
                    checkpoint_wall=checkpoint_every, resume=True)
     path = write_netcdf(ds, out)

@@ -113,3 +113,58 @@ def test_html_report_of_the_quick_study(quick_study):
     report = quick_study / "report.html"
     _snakemake(quick_study, "--configfile", "config/quick.yaml", "--report", str(report))
     assert report.stat().st_size > 100_000
+
+
+def _descendants(pid: int) -> list[int]:
+    table = subprocess.run(["ps", "-eo", "pid=,ppid="], capture_output=True, text=True).stdout
+    children: dict[int, list[int]] = {}
+    for line in table.splitlines():
+        p, pp = map(int, line.split())
+        children.setdefault(pp, []).append(p)
+    out, todo = [], [pid]
+    while todo:
+        for c in children.get(todo.pop(), []):
+            out.append(c)
+            todo.append(c)
+    return out
+
+
+@pytest.mark.slow
+def test_killed_study_job_resumes_when_snakemake_is_rerun(tmp_path):
+    import os
+    import signal
+    import time
+
+    from sphstudy.study import simulate, study_run_by_id
+
+    tmp = _copy_workflow(tmp_path)
+    cfg = _write_config(tmp, "kill.yaml", checkpoint_every=1.0, corrections=["none"],
+                        scenes={"wedge2d": {"resolutions": [0.012],
+                                            "params": {"end_time": 0.012}}},
+                        report={"ratio": 2, "filter": "raw", "gauges": {"wedge2d": ["P1"]},
+                                "snapshot_time": {"wedge2d": 0.012}})
+    args = [*SNAKEMAKE, "--cores", "2", "--configfile", cfg]
+    proc = subprocess.Popen(args, cwd=tmp, start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    run_dir = tmp / "results" / "quick" / "wedge2d" / "runs"
+    ckpt = run_dir / "spacing0.012_none.nc.ckpt.npz"
+    deadline = time.time() + 300
+    while not ckpt.exists() and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.05)
+    assert ckpt.exists() and proc.poll() is None, "no checkpoint while the job ran"
+    for pid in [proc.pid, *_descendants(proc.pid)]:     # snakemake and its job processes
+        os.kill(pid, signal.SIGKILL)
+    proc.wait()
+    assert not (run_dir / "spacing0.012_none.nc").exists()
+    _snakemake(tmp, "--unlock", "--configfile", cfg)
+    _snakemake(tmp, *args[3:])
+    log = (tmp / "results" / "quick" / "logs" / "simulate" / "wedge2d" /
+           "spacing0.012_none.log").read_text()
+    assert "resuming from checkpoint" in log and not ckpt.exists()
+    # the resumed run is bit for bit the uninterrupted one
+    study = yaml.safe_load((tmp / cfg).read_text())
+    ref = tmp_path / "ref.nc"
+    simulate(study, study_run_by_id(study, "wedge2d", "spacing0.012_none"), out=ref, threads=1)
+    with xr.open_dataset(ref) as a, xr.open_dataset(run_dir / "spacing0.012_none.nc") as b:
+        for v in a.data_vars:
+            np.testing.assert_array_equal(a[v].values, b[v].values, err_msg=v)

@@ -6,7 +6,7 @@ import json
 from snakemake.utils import min_version, validate
 
 from sphstudy.config import ConfigError
-from sphstudy.study import RESOLUTION_PARAMETER, check_study
+from sphstudy.study import RESOLUTION_PARAMETER, check_study, run_config
 
 min_version("8.0")
 

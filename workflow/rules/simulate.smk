@@ -25,6 +25,8 @@ rule simulate:
     params:
         study=SOLVER_STUDY,
         run=lambda w: study_run(w).run_id,
+        # the run's full config (scene defaults included): a changed default reruns it
+        config=lambda w: run_config(config, study_run(w)).to_json(),
     threads: config["threads"]
     log:
         f"{OUT}/logs/simulate/{{scene}}/{{run_id}}.log",

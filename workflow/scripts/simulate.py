@@ -1,8 +1,11 @@
 """Adapter: one solver run of the study with exactly the job's threads (rule simulate)."""
 import contextlib
 import json
+import os
 
-from sphstudy.study import simulate, study_run_by_id
+os.environ["NUMBA_NUM_THREADS"] = str(snakemake.threads)   # before numba is imported
+
+from sphstudy.study import simulate, study_run_by_id  # noqa: E402
 
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     study = json.loads(snakemake.params.study)
