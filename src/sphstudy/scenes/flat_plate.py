@@ -11,25 +11,19 @@ import numpy as np
 from ..config import ConfigError, spec
 from ..geometry import wall_layers
 from .base import BodySpec, Motion, SceneDescription, frozen_array
-from .plate import (plate_particles, spray_root_speed, submersion_time, surface_gauges,
-                    surface_segments, tank)
+from .plate import (PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
+                    spray_root_speed, submersion_time, surface_gauges, surface_segments, tank)
 
 
 @dataclass(frozen=True, kw_only=True)
 class FlatPlateParams:
     """Parameters of the ``flat_plate2d`` scene (defaults: Smiley run 4).
 
-    Recommended solver settings (used unless set): α = 0.1 and no tension
-    (cavitation_pressure = 0), as for the wedge: the spray sheet is a few
-    particles thick and clumps under tension.  Slip walls
-    (wall_alpha = 0): the plate slides past the water at about U, and the
-    wall–fluid artificial viscosity would drag it with a stress of order
-    α ρ c0 U (measured on the Smiley plate at b/s = 25: Fx/Fz = −0.145 against
-    −0.09 with slip walls, where a pressure-only load gives ≈ −tan α = −0.105).
+    Recommended solver settings: ``plate.PLATE_SOLVER_DEFAULTS`` (α = 0.1, no
+    tension, slip walls; the reasons are given there).
     """
 
-    SOLVER_DEFAULTS: ClassVar[dict] = {"alpha": 0.1, "cavitation_pressure": 0.0,
-                                       "wall_alpha": 0.0}
+    SOLVER_DEFAULTS: ClassVar[dict] = PLATE_SOLVER_DEFAULTS
 
     pitch: float = spec(6.0, "pitch angle α, leading edge up (kept constant)", "deg",
                         lo=1.0, hi=45.0)
@@ -75,10 +69,8 @@ class FlatPlateParams:
                               f"resolved by at least 20 particles, i.e. b/s >= "
                               f"{20 * self.plate_width / self.plate_length:.3g}")
         sink = (1.0 + self.end_margin) * self.plate_length * math.sin(math.radians(self.pitch))
-        if self.tank_depth * self.plate_length < sink + 4 * self.spacing:
-            raise ConfigError(f"field 'tank_depth' = {self.tank_depth!r}: the trailing edge "
-                              f"sinks {sink:.3g} m by the end, so the plate would hit the tank "
-                              f"bottom; must be >= {(sink + 4 * self.spacing) / self.plate_length:.3g}")
+        check_clear_of_bottom(tank_depth=self.tank_depth, length=self.plate_length, sink=sink,
+                              spacing=self.spacing)
 
 
 def build_flat_plate(p: FlatPlateParams, *, h_over_dx: float) -> SceneDescription:

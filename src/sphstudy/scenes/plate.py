@@ -12,8 +12,27 @@ import math
 
 import numpy as np
 
+from ..config import ConfigError
 from ..geometry import box_particles, lattice_block, wall_shell
 from .base import GaugeSpec, SegmentSpec, frozen_array
+
+#: Solver settings the plate scenes recommend (used unless set).  α = 0.1 and no tension,
+#: as for the wedge: the spray sheet is a few particles thick and clumps under tension.
+#: Slip walls (wall_alpha = 0): the plate slides past the water at about U, and the
+#: wall–fluid artificial viscosity would drag it with a stress of order α ρ c0 U
+#: (measured on the Smiley plate at b/s = 25: Fx/Fz = −0.145, against −0.09 with slip
+#: walls, where a pressure-only load gives about −tan α = −0.105).
+PLATE_SOLVER_DEFAULTS = {"alpha": 0.1, "cavitation_pressure": 0.0, "wall_alpha": 0.0}
+
+
+def check_clear_of_bottom(*, tank_depth: float, length: float, sink: float,
+                          spacing: float) -> None:
+    """Refuse a tank (``tank_depth`` × ``length`` m deep) that the trailing edge, sinking
+    ``sink`` m by the end, would reach within 4 particle spacings."""
+    if tank_depth * length < sink + 4 * spacing:
+        raise ConfigError(f"field 'tank_depth' = {tank_depth!r}: the trailing edge sinks "
+                          f"{sink:.3g} m by the end, so the plate would hit the tank bottom; "
+                          f"must be >= {(sink + 4 * spacing) / length:.3g}")
 
 
 def plate_particles(length: float, thickness: float, half_width: float | None,
