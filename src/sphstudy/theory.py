@@ -41,3 +41,47 @@ def wagner_force(t, deadrise_deg: float, velocity: float, *, rho0: float = 1000.
     """Wagner vertical force per unit length on the whole wedge, ρ π³ V³ t / (4 tan² β), N/m."""
     tb = np.tan(np.radians(deadrise_deg))
     return rho0 * np.pi ** 3 * velocity ** 3 * np.asarray(t, float) / (4.0 * tb * tb)
+
+
+def wagner_half_width(t, deadrise_deg: float, velocity: float):
+    """Wagner wetted half-width c(t) = π V t / (2 tan β), m (constant V, no gravity)."""
+    return np.pi * velocity * np.asarray(t, float) / (2.0 * np.tan(np.radians(deadrise_deg)))
+
+
+def wagner_outer_pressure(x, t, deadrise_deg: float, velocity: float, *,
+                          rho0: float = 1000.0):
+    """Wagner outer pressure ρ V c ċ / √(c² − x²) for |x| < c, else 0, Pa (Wagner 1932).
+
+    Singular at the contact point; the jet-root peak is :func:`wagner_peak_pressure`.
+    Keel value ρ V ċ (Cp = π / tan β: 80.2 kPa at 10°, 3 m/s).
+    """
+    c = wagner_half_width(t, deadrise_deg, velocity)
+    c_dot = wagner_half_width(1.0, deadrise_deg, velocity)
+    x = np.abs(np.asarray(x, float))
+    inside = x < c
+    root = np.sqrt(np.where(inside, c * c - x * x, 1.0))
+    return np.where(inside, rho0 * velocity * c * c_dot / root, 0.0)
+
+
+def mlm_peak_pressure(deadrise_deg: float, velocity: float, *, rho0: float = 1000.0) -> float:
+    """Modified Logvinovich model peak ½ρV² [π²/(4 sin²β) − sin²β], Pa (Korobkin 2004).
+
+    Cp = 81.80 at 10° (derived in the reference notes; the published form is recalled).
+    """
+    sb = np.sin(np.radians(deadrise_deg))
+    return 0.5 * rho0 * velocity ** 2 * (np.pi ** 2 / (4.0 * sb * sb) - sb * sb)
+
+
+#: F / (ρ V³ t) of the modified Logvinovich model relative to Wagner's at 10° deadrise
+#: (209.3 / 249.3, reference notes §1); the nonlinear force lies between the two.
+MLM_FORCE_RATIO_10DEG = 209.3 / 249.3
+
+#: Zhao & Faltinsen (1993) similarity solution, 10° deadrise: peak Cp (recalled; treat Wagner
+#: ± 3 % as its band until the paper is at hand).
+ZHAO_FALTINSEN_CP_10DEG = 77.85
+
+
+def zhao_faltinsen_peak_pressure(velocity: float, *, rho0: float = 1000.0) -> float:
+    """Peak pressure of the Zhao–Faltinsen similarity solution at 10° deadrise, Pa (≈ 350 kPa
+    at 3 m/s)."""
+    return 0.5 * rho0 * velocity ** 2 * ZHAO_FALTINSEN_CP_10DEG

@@ -16,3 +16,20 @@ def test_wagner_wedge_numbers_for_ten_degrees_at_three_metres_per_second():
 
 def test_smiley_band():
     assert theory.SMILEY_RUN4_PEAK_BAND == (3.0e5, 4.0e5)
+
+
+def test_wagner_distribution_keel_value_and_half_width():
+    # keel pressure ρ V ċ: Cp = π / tan β = 17.82 at 10°, 80.2 kPa at 3 m/s
+    t = 0.01
+    assert theory.wagner_outer_pressure(0.0, t, 10.0, 3.0) == pytest.approx(80.2e3, rel=1e-3)
+    c = theory.wagner_half_width(t, 10.0, 3.0)
+    assert c == pytest.approx(26.725 * t, rel=2e-4)          # ċ = 26.725 m/s
+    assert theory.wagner_outer_pressure(1.01 * c, t, 10.0, 3.0) == 0.0      # dry beyond c
+    assert theory.wagner_outer_pressure(0.9 * c, t, 10.0, 3.0) > 80.2e3    # rises to the root
+
+
+def test_logvinovich_and_zhao_faltinsen_numbers():
+    cp = theory.mlm_peak_pressure(10.0, 1.0) / 500.0
+    assert cp == pytest.approx(81.80, rel=1e-3)
+    assert theory.MLM_FORCE_RATIO_10DEG == pytest.approx(0.839, abs=1e-3)
+    assert theory.zhao_faltinsen_peak_pressure(3.0) == pytest.approx(350e3, rel=0.005)

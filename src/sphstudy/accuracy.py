@@ -1,0 +1,103 @@
+"""Error metrics of runs against the references in :mod:`sphstudy.theory` (SI units).
+
+Each function takes a run dataset (the output of :func:`sphstudy.run`) and
+returns plain numbers, so benchmarks and the workflow can tabulate them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import xarray as xr
+
+from . import theory
+from .filters import cfc_filter
+
+
+def _scene_params(ds: xr.Dataset) -> dict:
+    return json.loads(ds.attrs["config"])["params"]
+
+
+def _sample_rate(ds: xr.Dataset) -> float:
+    return float(np.round(1.0 / np.mean(np.diff(ds.time.values)), 6))
+
+
+def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0, cfc: float = 1000.0) -> dict:
+    """Per gauge of a ``wedge2d`` run: peak (raw and CFC-filtered) and arrival errors.
+
+    Returns ``{gauge: {"peak_raw": e, "peak_cfc": e, "arrival": e, "x": m}}`` with
+    relative errors (1) of the Π = ``ratio`` gauge's peak against the Zhao–Faltinsen
+    peak (10°; Wagner's ½ρċ² at other angles) and of the raw peak's time against
+    Wagner's contact time at the gauge's horizontal position x.
+    """
+    p = _scene_params(ds)
+    beta, v = p["deadrise"], p["velocity"]
+    rho0 = float(ds.attrs["rho0"])
+    ref = (theory.zhao_faltinsen_peak_pressure(v, rho0=rho0) if beta == 10.0
+           else theory.wagner_peak_pressure(beta, v, rho0=rho0))
+    t = ds.time.values
+    rate = _sample_rate(ds)
+    out = {}
+    for k, name in enumerate(ds.gauge.values):
+        raw = ds.p_gauge.sel(gauge=name, ratio=ratio).values
+        if not np.any(np.isfinite(raw)):
+            out[str(name)] = {"peak_raw": math.nan, "peak_cfc": math.nan, "arrival": math.nan,
+                              "x": math.nan}
+            continue
+        filtered = cfc_filter(raw, cfc=cfc, sample_rate=rate)
+        s = float(p["gauges"][k])
+        x = s * math.cos(math.radians(beta))
+        t_ref = float(theory.wagner_contact_time(x, beta, v))
+        out[str(name)] = {"peak_raw": float(np.nanmax(raw)) / ref - 1.0,
+                          "peak_cfc": float(np.nanmax(filtered)) / ref - 1.0,
+                          "arrival": float(t[np.nanargmax(raw)]) / t_ref - 1.0, "x": x}
+    return out
+
+
+def wedge_force_errors(ds: xr.Dataset) -> dict:
+    """Relative L2 errors of a ``wedge2d`` run's vertical force over the wetting phase.
+
+    The wetting phase is 0 < t ≤ min(end, Wagner's chine-wetting time).  Returns
+    ``{"wagner": e, "band": e}``: against Wagner's force ρπ³V³t/(4 tan²β), and
+    the distance to the band [modified Logvinovich, Wagner] (0 inside it;
+    10° only, else NaN), both normalised by ‖F_Wagner‖.  The half model's force
+    is doubled.
+    """
+    p = _scene_params(ds)
+    beta, v = p["deadrise"], p["velocity"]
+    rho0 = float(ds.attrs["rho0"])
+    t = ds.time.values
+    t_chine = 2.0 * p["keel_to_chine"] * math.cos(math.radians(beta)) * math.tan(
+        math.radians(beta)) / (math.pi * v)
+    m = (t > 0.0) & (t <= t_chine + 1e-12)
+    fz = ds.body_force.isel(body=0).sel(axis="z").values[m] * (2.0 if p["symmetric"] else 1.0)
+    f_w = theory.wagner_force(t[m], beta, v, rho0=rho0)
+    norm = float(np.linalg.norm(f_w))
+    out = {"wagner": float(np.linalg.norm(fz - f_w)) / norm, "band": math.nan}
+    if beta == 10.0:
+        lo = theory.MLM_FORCE_RATIO_10DEG * f_w
+        outside = fz - np.clip(fz, lo, f_w)
+        out["band"] = float(np.linalg.norm(outside)) / norm
+    return out
+
+
+def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None) -> float:
+    """Largest relative error of a ``hydrostatic`` run's centre-line gauges at its last sample.
+
+    Gauges P025/P050/P075 sit 0.25/0.5/0.75 H below the surface; the reference
+    is ρ0 g depth.  ``ratio`` picks one Π (default: the largest error over all).
+    """
+    p = _scene_params(ds)
+    depth = float(p["depth"])
+    g = float(ds.attrs["gravity"])
+    rho0 = float(ds.attrs["rho0"])
+    worst = 0.0
+    for name, frac in (("P025", 0.25), ("P050", 0.5), ("P075", 0.75)):
+        ref = float(theory.hydrostatic_pressure(frac * depth, rho0=rho0, g=g))
+        values = ds.p_gauge.sel(gauge=name).isel(time=-1)
+        if ratio is not None:
+            values = values.sel(ratio=ratio)
+        worst = max(worst, float(np.max(np.abs(values.values / ref - 1.0))))
+    return worst

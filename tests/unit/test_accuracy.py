@@ -1,0 +1,61 @@
+"""Error metrics against the references: exact on synthetic signals placed on a real run."""
+
+import math
+
+import numpy as np
+import pytest
+
+import sphstudy
+from sphstudy import accuracy, theory
+
+
+@pytest.fixture(scope="module")
+def wedge_run():
+    return sphstudy.run("wedge2d", spacing=0.02, end_time=0.024, ratios="1,2",
+                        correction="rusanov", progress=False)
+
+
+def test_force_errors_are_zero_on_wagner_and_measure_the_band(wedge_run):
+    ds = wedge_run.copy(deep=True)
+    t = ds.time.values
+    f_w = theory.wagner_force(t, 10.0, 3.0)
+    ds["body_force"].loc[dict(body="wedge", axis="z")] = f_w / 2.0      # half model
+    err = accuracy.wedge_force_errors(ds)
+    assert err["wagner"] == pytest.approx(0.0, abs=1e-12) and err["band"] == 0.0
+    ds["body_force"].loc[dict(body="wedge", axis="z")] = 0.25 * f_w     # half of Wagner
+    err = accuracy.wedge_force_errors(ds)
+    assert err["wagner"] == pytest.approx(0.5, rel=1e-9)
+    assert err["band"] == pytest.approx(theory.MLM_FORCE_RATIO_10DEG - 0.5, rel=1e-9)
+
+
+def test_peak_errors_are_zero_on_a_pulse_of_the_reference_at_wagner_time(wedge_run):
+    ds = wedge_run.copy(deep=True)
+    t = ds.time.values
+    ref = theory.zhao_faltinsen_peak_pressure(3.0)
+    for k, s in enumerate((0.15, 0.30, 0.45)):
+        tw = theory.wagner_contact_time(s * math.cos(math.radians(10.0)), 10.0, 3.0)
+        tk = t[np.argmin(np.abs(t - tw))]
+        pulse = ref * np.exp(-0.5 * ((t - tk) / 0.002) ** 2)     # broad: CFC 1000 keeps it
+        ds["p_gauge"].loc[dict(ratio=2.0, gauge=f"P{k + 1}")] = pulse
+    err = accuracy.wedge_peak_errors(ds, ratio=2.0)
+    for name, e in err.items():
+        assert e["peak_raw"] == pytest.approx(0.0, abs=1e-12)
+        assert abs(e["peak_cfc"]) < 0.005
+        assert abs(e["arrival"]) < 0.5 / 20000.0 / 0.0037     # half a sample at P1's 3.7 ms
+
+
+def test_metrics_of_a_real_coarse_run_are_finite(wedge_run):
+    err = accuracy.wedge_peak_errors(wedge_run)
+    assert all(np.isfinite(e["peak_raw"]) for e in err.values())
+    assert np.isfinite(accuracy.wedge_force_errors(wedge_run)["wagner"])
+
+
+def test_hydrostatic_gauge_error():
+    # 20 particles over the depth, Π = 1: a few per cent at most right after the start
+    # (a large Π reaches through the free surface and is biased low by design)
+    ds = sphstudy.run("hydrostatic", spacing=0.05, end_time=0.2, sample_rate=10.0,
+                      progress=False)
+    base = accuracy.hydrostatic_gauge_error(ds, ratio=1.0)
+    assert base < 0.05
+    ds["p_gauge"][:] = ds["p_gauge"] * 1.1
+    assert accuracy.hydrostatic_gauge_error(ds, ratio=1.0) > 0.1 - base - 1e-9
