@@ -13,15 +13,11 @@ import numpy as np
 import xarray as xr
 
 from . import theory
-from .filters import cfc_filter
+from .filters import cfc_filter, sample_rate_of
 
 
 def _scene_params(ds: xr.Dataset) -> dict:
     return json.loads(ds.attrs["config"])["params"]
-
-
-def _sample_rate(ds: xr.Dataset) -> float:
-    return float(np.round(1.0 / np.mean(np.diff(ds.time.values)), 6))
 
 
 def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0, cfc: float = 1000.0) -> dict:
@@ -38,7 +34,7 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0, cfc: float = 1000.0
     ref = (theory.zhao_faltinsen_peak_pressure(v, rho0=rho0) if beta == 10.0
            else theory.wagner_peak_pressure(beta, v, rho0=rho0))
     t = ds.time.values
-    rate = _sample_rate(ds)
+    rate = sample_rate_of(ds.time.values)
     out = {}
     for k, name in enumerate(ds.gauge.values):
         raw = ds.p_gauge.sel(gauge=name, ratio=ratio).values
@@ -69,8 +65,8 @@ def wedge_force_errors(ds: xr.Dataset) -> dict:
     beta, v = p["deadrise"], p["velocity"]
     rho0 = float(ds.attrs["rho0"])
     t = ds.time.values
-    t_chine = 2.0 * p["keel_to_chine"] * math.cos(math.radians(beta)) * math.tan(
-        math.radians(beta)) / (math.pi * v)
+    t_chine = float(theory.wagner_contact_time(
+        p["keel_to_chine"] * math.cos(math.radians(beta)), beta, v))
     m = (t > 0.0) & (t <= t_chine + 1e-12)
     fz = ds.body_force.isel(body=0).sel(axis="z").values[m] * (2.0 if p["symmetric"] else 1.0)
     f_w = theory.wagner_force(t[m], beta, v, rho0=rho0)

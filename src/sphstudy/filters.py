@@ -17,6 +17,14 @@ CFC_CLASSES = (60, 180, 600, 1000)
 PAD_DURATION = 0.010   # s, J211-1 asks for at least 10 ms of pre/post-event data
 
 
+def sample_rate_of(times: np.ndarray) -> float:
+    """Sample rate (Hz) of a uniform time axis (s); a non-uniform one raises ValueError."""
+    steps = np.diff(np.asarray(times, dtype=float))
+    if np.ptp(steps) > 1e-9 * steps.mean():
+        raise ValueError("time samples are not uniform; the filters need them")
+    return float(np.round(1.0 / steps.mean(), 6))
+
+
 def j211_coefficients(cfc: float, sample_period: float) -> tuple[np.ndarray, np.ndarray]:
     """Coefficients (b, a) of the SAE J211-1 (1995, appendix C) 2-pole CFC filter.
 

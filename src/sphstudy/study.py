@@ -20,7 +20,7 @@ import pandas as pd
 import xarray as xr
 
 from .config import ConfigError, RunConfig, make_run_config
-from .filters import CFC_CLASSES, butterworth_filter, cfc_filter
+from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
 from .output import atomic_output, write_netcdf
 
 #: name of the resolution parameter of each scene (the sweep's ``resolution`` axis)
@@ -158,10 +158,7 @@ def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
     """
     with xr.open_dataset(run_file) as ds:
         t = ds.time.values
-        steps = np.diff(t)
-        if np.ptp(steps) > 1e-9 * steps.mean():
-            raise ValueError(f"{run_file}: time samples are not uniform; the filters need them")
-        rate = float(np.round(1.0 / steps.mean(), 6))
+        rate = sample_rate_of(t)
         res_name = RESOLUTION_PARAMETER[ds.attrs["scene"]]
         data = {}
         for var in ("p_gauge", "p_contact"):
