@@ -124,6 +124,19 @@ class SolverConfig:
                                lo_open=True)
     dt_floor_ratio: float = spec(1e-3, "run stops if Δt < this × CFL h / c0", lo=0.0, hi=1.0,
                                  lo_open=True)
+    # Σ_b V_b W_ib at a flat wall (h = 1.5 Δx): 0.25 for the first fluid layer, 0.5 on
+    # the wall surface, 0.75 on the first wall layer, 0.91 one spacing past the surface;
+    # healthy runs of every scene peak at 0.44-0.61 (the 3D plate's edge at the symmetry
+    # plane), so 0.8 flags a particle that has passed the first wall layer
+    wall_sum_limit: float = spec(0.8, "run stops if a fluid particle's wall kernel sum "
+                                 "Σ_b V_b W_ib exceeds this (the particle is inside a wall or "
+                                 "body)", lo=0.5, hi=10.0, lo_open=True)
+    speed_limit: float = spec(1.0, "run stops if a fluid particle is faster than this × c0 "
+                              "(weak compressibility needs Mach ≪ 1)", lo=0.0, hi=100.0,
+                              lo_open=True)
+    energy_limit: float = spec(1.0, "run stops if the fluid's kinetic energy exceeds this × "
+                               "½ M u_max² (all the fluid at the scene's expected maximum "
+                               "flow speed)", lo=0.0, hi=1e6, lo_open=True)
     correction: str = spec("none", "pressure correction: none, shepard (density "
                            "re-initialisation every shepard_every steps, paper eq. 3), rusanov "
                            "(acoustic Riemann flux, paper eqs. 4-6) or delta (δ-SPH density "

@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 
-from .state import (STATUS_DENSITY_BAND, STATUS_LEFT_DOMAIN, STATUS_NAMES,
-                    STATUS_NONFINITE)
+from .state import (STATUS_DENSITY_BAND, STATUS_ENERGY, STATUS_LEFT_DOMAIN, STATUS_NAMES,
+                    STATUS_NONFINITE, STATUS_PENETRATION, STATUS_SPEED)
 
 
 class SimulationDiverged(RuntimeError):
@@ -41,6 +41,19 @@ def diagnose(sim, status: int) -> SimulationDiverged:
         idx = _worst(out)
         idx = idx[out[idx] > 0]
         details = "; ".join(f"id {f.ids[i]} at {np.round(f.pos[i], 4).tolist()} m" for i in idx)
+    elif status == STATUS_PENETRATION:
+        idx = _worst(f.wall_sum)
+        details = (f"wall kernel sum limit {prm.wall_sum_max:.3g}; "
+                   + "; ".join(f"id {f.ids[i]} Σ V W = {f.wall_sum[i]:.3f} at "
+                               f"{np.round(f.pos[i], 4).tolist()} m" for i in idx))
+    elif status in (STATUS_SPEED, STATUS_ENERGY):
+        speed = np.linalg.norm(f.vel, axis=1)
+        idx = _worst(speed)
+        ek = 0.5 * math.fsum(f.mass * speed * speed)
+        details = (f"speed limit {math.sqrt(prm.v2_max):.4g} m/s, kinetic energy {ek:.4g} "
+                   f"(limit {prm.ek_max:.4g}) J or J/m; fastest "
+                   + "; ".join(f"id {f.ids[i]} |v| = {speed[i]:.4g} m/s at "
+                               f"{np.round(f.pos[i], 4).tolist()} m" for i in idx))
     elif status == STATUS_DENSITY_BAND:
         dev = np.abs(f.rho / prm.rho0 - 1.0)
         idx = _worst(dev)

@@ -57,7 +57,11 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         beta=cfg.beta, eta2=0.01 * h * h, g=cfg.gravity, cfl=cfg.cfl,
         dt_max=dt_acoustic * 10.0, dt_floor=cfg.dt_floor_ratio * dt_acoustic,
         rho_lo=cfg.rho0 * (1.0 - min(cfg.density_band, 0.999)),
-        rho_hi=cfg.rho0 * (1.0 + cfg.density_band), p_wall_min=cfg.p0 + cfg.wall_min_pressure,
+        rho_hi=cfg.rho0 * (1.0 + cfg.density_band), wall_sum_max=cfg.wall_sum_limit,
+        v2_max=(cfg.speed_limit * c0) ** 2,
+        ek_max=cfg.energy_limit * 0.5 * cfg.rho0 * scene.spacing ** scene.dimension
+        * scene.n_fluid * scene.u_max ** 2,
+        p_wall_min=cfg.p0 + cfg.wall_min_pressure,
         p_min=cfg.cavitation_pressure,
         rho_cav=float(inverse_tait(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
                                    gamma=cfg.gamma)),

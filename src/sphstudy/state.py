@@ -21,6 +21,9 @@ STATUS_NONFINITE = 1
 STATUS_DENSITY_BAND = 2
 STATUS_DT_COLLAPSE = 3
 STATUS_LEFT_DOMAIN = 4
+STATUS_PENETRATION = 5
+STATUS_SPEED = 6
+STATUS_ENERGY = 7
 
 STATUS_NAMES = {
     STATUS_OK: "ok",
@@ -28,6 +31,9 @@ STATUS_NAMES = {
     STATUS_DENSITY_BAND: "density outside the allowed band",
     STATUS_DT_COLLAPSE: "time step fell below the floor",
     STATUS_LEFT_DOMAIN: "particle left the computational domain",
+    STATUS_PENETRATION: "fluid particle inside a wall or body",
+    STATUS_SPEED: "particle speed above the speed limit (a fraction of c0)",
+    STATUS_ENERGY: "kinetic-energy blow-up",
 }
 
 
@@ -40,6 +46,9 @@ class Fluid(NamedTuple):
     acc : (n, dim) m/s², drho : (n,) kg/m³/s — rates of the last evaluation.
     p : (n,) Pa (relative to p0 when p0 = 0); cs : (n,) local sound speed m/s;
     mu : (n,) max |μ_ij| m/s (time step).
+    wall_sum : (n,) Σ_b V_b W_ib over wall/body particles (penetration check):
+        0 away from walls, about 0.25 for the first layer at a flat wall, 0.5 on
+        the wall surface, → 1 inside the wall.
     vel_half, rho_half : half-step scratch of the integrator.
     packed : (n, 2 dim + 4) neighbour rows in cell order (see numerics.interactions).
     """
@@ -54,6 +63,7 @@ class Fluid(NamedTuple):
     p: np.ndarray
     cs: np.ndarray
     mu: np.ndarray
+    wall_sum: np.ndarray
     vel_half: np.ndarray
     rho_half: np.ndarray
     packed: np.ndarray
@@ -182,6 +192,9 @@ class Params(NamedTuple):
     dt_floor: float     # a step below this is a collapse, s
     rho_lo: float       # density band, kg/m³
     rho_hi: float
+    wall_sum_max: float  # a fluid particle with Σ_b V_b W_ib above this is inside a wall
+    v2_max: float       # (speed limit)², m²/s²; a faster particle stops the run
+    ek_max: float       # kinetic-energy limit of the fluid, J (J/m in 2D)
     p_min: float        # cavitation floor of the fluid pressure relative to p0, Pa
     rho_cav: float      # density at that floor (ρ is clipped there), kg/m³
     p_wall_min: float   # floor of pressures acting across a wall, Pa
@@ -204,7 +217,7 @@ def empty_fluid(n: int, dim: int) -> Fluid:
     sca = lambda: np.zeros(n)  # noqa: E731
     return Fluid(pos=vec(), vel=vec(), rho=sca(), mass=sca(),
                  ids=np.arange(n, dtype=np.int64), acc=vec(), drho=sca(),
-                 p=sca(), cs=sca(), mu=sca(), vel_half=vec(), rho_half=sca(),
+                 p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), vel_half=vec(), rho_half=sca(),
                  packed=np.zeros((n, 2 * dim + 4)))
 
 

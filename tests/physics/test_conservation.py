@@ -50,9 +50,14 @@ def _shot(spray_z):
                                domain_hi=frozen_array([0.5, 0.5])), top
 
 
+# the shot particle is at 2 c0 and carries more kinetic energy than ½ M u_max²: both
+# stop criteria are relaxed here so that the domain rules are what is tested
+_SHOT_SOLVER = SolverConfig(gravity=0.0, progress=False, speed_limit=5.0, energy_limit=100.0)
+
+
 def test_spray_above_spray_z_is_retired_and_the_run_goes_on():
     scene, top = _shot(spray_z=0.0)
-    sim = Simulation(scene, SolverConfig(gravity=0.0, progress=False))
+    sim = Simulation(scene, _SHOT_SOLVER)
     m0 = sim.fluid.mass.sum()
     sim.advance_to(0.05)                         # 20 m/s × 0.05 s = 1 m: it left the box
     retired = sim.fluid.mass == 0.0
@@ -64,7 +69,7 @@ def test_spray_above_spray_z_is_retired_and_the_run_goes_on():
 def test_leaving_below_spray_z_stops_with_a_diagnosis():
     from sphstudy.diagnostics import SimulationDiverged
     scene, top = _shot(spray_z=10.0)
-    sim = Simulation(scene, SolverConfig(gravity=0.0, progress=False))
+    sim = Simulation(scene, _SHOT_SOLVER)
     try:
         sim.advance_to(0.05)
     except SimulationDiverged as exc:

@@ -17,7 +17,8 @@ import numpy as np
 from numba import njit, prange
 
 from ..state import (BODY_DYNAMIC, BODY_PRESCRIBED, STATUS_DENSITY_BAND,
-                     STATUS_DT_COLLAPSE, STATUS_LEFT_DOMAIN, STATUS_NONFINITE, STATUS_OK)
+                     STATUS_DT_COLLAPSE, STATUS_ENERGY, STATUS_LEFT_DOMAIN, STATUS_NONFINITE,
+                     STATUS_OK, STATUS_PENETRATION, STATUS_SPEED)
 from .interactions import (boundary_forces, fluid_rates_2d, fluid_rates_3d, pack_fluid,
                            shepard_density, wall_state)
 from .neighbors import build_cell_list, gather, gather_rows
@@ -57,20 +58,27 @@ def predict(pos, vel, vel_half, acc, rho, rho_half, drho, dt):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, dt, prm):
-    """Corrector of one particle; returns its (non-finite, out of band, out of domain) flags."""
+def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, dt,
+                      prm):
+    """Corrector of one particle and its checks.
+
+    Returns the flags (non-finite, density out of band, out of domain, inside a
+    wall, faster than the speed limit) and its kinetic energy ½ m v² (J, J/m in 2D).
+    """
     dim = pos.shape[1]
     if mass[i] == 0.0:
         # retired spray particle: stays parked
         for d in range(dim):
             vel[i, d] = 0.0
         rho_arr[i] = prm.rho0
-        return 0, 0, 0
+        return 0, 0, 0, 0, 0, 0.0
     ok = True
     outside = False
+    v2 = 0.0
     for d in range(dim):
         v = vel_half[i, d] + 0.5 * dt * acc[i, d]
         vel[i, d] = v
+        v2 += v * v
         x = pos[i, d]
         if not (math.isfinite(v) and math.isfinite(x)):
             ok = False
@@ -88,30 +96,44 @@ def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass,
             vel[i, d] = 0.0
         mass[i] = 0.0
         rho_arr[i] = prm.rho0
-        outside = False
-    band = 1 if ok and (rho < prm.rho_lo or rho > prm.rho_hi) else 0
-    return 0 if ok else 1, band, 1 if outside else 0
+        return 0, 0, 0, 0, 0, 0.0
+    if not ok:
+        return 1, 0, 0, 0, 0, 0.0
+    band = 1 if rho < prm.rho_lo or rho > prm.rho_hi else 0
+    inside = 1 if wall_sum[i] > prm.wall_sum_max else 0
+    fast = 1 if v2 > prm.v2_max else 0
+    return 0, band, 1 if outside else 0, inside, fast, 0.5 * mass[i] * v2
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, dt, prm):
+def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, dt, prm):
     """Second half kick and checks (arrays of the fluid bundle passed one by one).
 
     A particle that leaves the domain above prm.spray_z (spray off an impact)
     is retired: parked far outside the grid with zero mass and velocity, so it
     no longer interacts.  Returns the counts (non-finite, outside the density
-    band, outside the domain below spray_z).
+    band, outside the domain below spray_z, inside a wall — wall_sum of the
+    force evaluation above prm.wall_sum_max —, faster than the speed limit) and
+    the fluid's kinetic energy (J, J/m in 2D; a parallel sum, used only for the
+    check).
     """
     n_bad = 0
     n_band = 0
     n_out = 0
+    n_in = 0
+    n_fast = 0
+    ek = 0.0
     for i in prange(pos.shape[0]):
-        bad, band, out = _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho,
-                                           mass, dt, prm)
+        bad, band, out, inside, fast, e = _correct_particle(i, pos, vel, vel_half, acc, rho_arr,
+                                                            rho_half, drho, mass, wall_sum, dt,
+                                                            prm)
         n_bad += bad
         n_band += band
         n_out += out
-    return n_bad, n_band, n_out
+        n_in += inside
+        n_fast += fast
+        ek += e
+    return n_bad, n_band, n_out, n_in, n_fast, ek
 
 
 @njit(cache=True)
@@ -149,9 +171,9 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder):
     wall_state(b.pos, b.vel, b.acc, b.vol, grid.b_order, f.packed, grid, prm, b.p, b.rho,
                b.wet, b.packed)
     if f.pos.shape[1] == 2:
-        fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu)
+        fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum)
     else:
-        fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu)
+        fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum)
 
 
 @njit(cache=True, inline="always")
@@ -287,12 +309,18 @@ def evaluate_loads(f, b, bd, grid, prm):
 
 
 @njit(cache=True)
-def step_status(n_bad, n_band, n_out):
+def step_status(n_bad, n_band, n_out, n_in, n_fast, ek, prm):
     """Map the per-step failure counts to a status code (first failing criterion)."""
     if n_bad > 0:
         return STATUS_NONFINITE
     if n_out > 0:
         return STATUS_LEFT_DOMAIN
+    if n_in > 0:
+        return STATUS_PENETRATION
+    if n_fast > 0:
+        return STATUS_SPEED
+    if ek > prm.ek_max:
+        return STATUS_ENERGY
     if n_band > 0:
         return STATUS_DENSITY_BAND
     return STATUS_OK
@@ -330,8 +358,9 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
         evaluate_rates(f, b, grid, prm, scratch, reorder)
         if prm.dynamic or (prm.loads and last):
             evaluate_loads(f, b, bd, grid, prm)
-        n_bad, n_band, n_out = correct(f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half,
-                                       f.drho, f.mass, dt, prm)
+        n_bad, n_band, n_out, n_in, n_fast, ek = correct(f.pos, f.vel, f.vel_half, f.acc, f.rho,
+                                                         f.rho_half, f.drho, f.mass, f.wall_sum,
+                                                         dt, prm)
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
         if prm.shepard_every > 0 and (step0 + steps + 1) % prm.shepard_every == 0:
@@ -339,7 +368,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             f.rho[:] = scratch.sca
         t = t_end if last else t + dt
         steps += 1
-        status = step_status(n_bad, n_band, n_out)
+        status = step_status(n_bad, n_band, n_out, n_in, n_fast, ek, prm)
         if status != STATUS_OK:
             break
     return t, steps, status, dt

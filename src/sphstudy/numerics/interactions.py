@@ -148,10 +148,11 @@ def wall_side_pr(p_i, rho_i, prm):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, rc, dcoef,
-                 alpha, prm):
+                 alpha, prm, wall_pass):
     """Σ over the neighbours of a point among one packed particle set (2D).
 
-    Returns (ax, az, dρ, μmax) in m/s², kg/m³/s, m/s.
+    Returns (ax, az, dρ, μmax, Σ V_j W_ij) in m/s², kg/m³/s, m/s, 1; the volume
+    sum (V_j = m_j/ρ_j, the penetration check) is only formed when ``wall_pass``.
     """
     support2 = 4.0 * prm.h * prm.h
     nx = dims[0]
@@ -162,6 +163,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
     rd = 0.0
     p_i = pr_i * rho_i * rho_i
     mumax = 0.0
+    vw = 0.0
     for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[1])):
         a = start[iz * nx + max(cx - rc, 0)]
         b = start[iz * nx + min(cx + rc, nx - 1) + 1]
@@ -181,20 +183,22 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
                 if prm.rusanov_eps > 0.0:
                     rd += rusanov_diffusion(fw, r2, rz, p_i, pk[j, 5] * pk[j, 4] * pk[j, 4],
                                             pk[j, 7], prm)
+                if wall_pass:
+                    vw += pk[j, 7] / pk[j, 4] * wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d)
                 mumax = max(mumax, mu)
     if dcoef > 0.0:
         dr += 2.0 * dcoef / rho_i * dd
     if prm.rusanov_eps > 0.0:
         dr += prm.rusanov_eps / (rho_i * cs_i) * rd
-    return ax, az, dr, mumax
+    return ax, az, dr, mumax, vw
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy, cz, dims,
-                 rc, dcoef, alpha, prm):
+                 rc, dcoef, alpha, prm, wall_pass):
     """Σ over the neighbours of a point among one packed particle set (3D).
 
-    Returns (ax, ay, az, dρ, μmax) in m/s², kg/m³/s, m/s.
+    Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij) as :func:`_sum_rows_2d`.
     """
     support2 = 4.0 * prm.h * prm.h
     nx = dims[0]
@@ -207,6 +211,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
     rd = 0.0
     p_i = pr_i * rho_i * rho_i
     mumax = 0.0
+    vw = 0.0
     for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[2])):
         for iy in range(max(cy - rc, 0), min(cy + rc + 1, ny)):
             row = iy + ny * iz
@@ -231,17 +236,21 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
                     if prm.rusanov_eps > 0.0:
                         rd += rusanov_diffusion(fw, r2, rz, p_i, pk[j, 7] * pk[j, 6] * pk[j, 6],
                                                 pk[j, 9], prm)
+                    if wall_pass:
+                        vw += pk[j, 9] / pk[j, 6] * wendland_c2(math.sqrt(r2), prm.h,
+                                                                prm.alpha_d)
                     mumax = max(mumax, mu)
     if dcoef > 0.0:
         dr += 2.0 * dcoef / rho_i * dd
     if prm.rusanov_eps > 0.0:
         dr += prm.rusanov_eps / (rho_i * cs_i) * rd
-    return ax, ay, az, dr, mumax
+    return ax, ay, az, dr, mumax, vw
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out):
-    """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D).
+def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
+    """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
+    and wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check).
 
     fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
     particle (grid.f_order) and passed separately: numba's prange does not
@@ -261,20 +270,23 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out):
         cs_i = fpk[k, 6]
         cx = cell_coordinate(xi, lo[0], grid.inv_cell, dims[0])
         cz = cell_coordinate(zi, lo[1], grid.inv_cell, dims[1])
-        ax, az, dr, mu = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk, grid.f_start,
-                                      cx, cz, dims, rc, prm.delta_coef, prm.alpha, prm)
+        ax, az, dr, mu, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
+                                         grid.f_start, cx, cz, dims, rc, prm.delta_coef,
+                                         prm.alpha, prm, False)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, bz, bdr, bmu = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk, grid.b_start,
-                                        cx, cz, dims, rc, 0.0, prm.alpha_wall, prm)
+        bx, bz, bdr, bmu, vw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
+                                            grid.b_start, cx, cz, dims, rc, 0.0,
+                                            prm.alpha_wall, prm, True)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
         drho[i] = dr + bdr
         mu_out[i] = max(mu, bmu)
+        wall_sum[i] = vw
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out):
-    """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (3D)."""
+def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
+    """As :func:`fluid_rates_2d` in 3D."""
     lo = grid.lo
     dims = grid.dims
     rc = grid.reach
@@ -292,18 +304,19 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out):
         cx = cell_coordinate(xi, lo[0], grid.inv_cell, dims[0])
         cy = cell_coordinate(yi, lo[1], grid.inv_cell, dims[1])
         cz = cell_coordinate(zi, lo[2], grid.inv_cell, dims[2])
-        ax, ay, az, dr, mu = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, fpk,
-                                          grid.f_start, cx, cy, cz, dims, rc, prm.delta_coef,
-                                          prm.alpha, prm)
+        ax, ay, az, dr, mu, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, fpk,
+                                             grid.f_start, cx, cy, cz, dims, rc,
+                                             prm.delta_coef, prm.alpha, prm, False)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, by, bz, bdr, bmu = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw, cs_i, bpk,
-                                            grid.b_start, cx, cy, cz, dims, rc, 0.0,
-                                            prm.alpha_wall, prm)
+        bx, by, bz, bdr, bmu, vw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw, cs_i,
+                                                bpk, grid.b_start, cx, cy, cz, dims, rc, 0.0,
+                                                prm.alpha_wall, prm, True)
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g
         drho[i] = dr + bdr
         mu_out[i] = max(mu, bmu)
+        wall_sum[i] = vw
 
 
 @njit(cache=True, error_model="numpy", inline="always")

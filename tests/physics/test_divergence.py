@@ -1,0 +1,86 @@
+"""The engine's own divergence detection: each criterion stops the run at once,
+names the criterion and the offending particles, and a healthy run never trips it."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from sphstudy.config import SolverConfig
+from sphstudy.diagnostics import SimulationDiverged
+from sphstudy.geometry import lattice_block
+from sphstudy.scenes.base import SceneDescription, frozen_array
+from sphstudy.solver import Simulation
+from sphstudy.state import STATUS_ENERGY, STATUS_NAMES, STATUS_PENETRATION, STATUS_SPEED
+
+DX = 0.02
+
+
+def _tank_with_floor(dim: int) -> SceneDescription:
+    """Resting water block on a 3-layer floor (u_max = 1 m/s, so c0 = 10 m/s)."""
+    extent = np.full(dim, 0.2)
+    fluid = lattice_block(np.zeros(dim), extent, DX)
+    lo = np.zeros(dim)
+    lo[-1] = -3 * DX
+    hi = extent.copy()
+    hi[-1] = 0.0
+    floor = lattice_block(lo, hi, DX)        # layers at z = −Δx/2, −3Δx/2, −5Δx/2
+    depth = extent[-1] - fluid[:, -1]
+    return SceneDescription(
+        name="floor", dimension=dim, spacing=DX, fluid_pos=frozen_array(fluid),
+        fluid_vel=frozen_array(np.zeros_like(fluid)), fluid_depth=frozen_array(depth),
+        wall_pos=frozen_array(floor), domain_lo=frozen_array(np.full(dim, -1.0)),
+        domain_hi=frozen_array(np.full(dim, 1.0)), u_max=1.0, end_time=0.01, sample_rate=1000)
+
+
+def _stopped(scene: SceneDescription, **solver) -> SimulationDiverged:
+    sim = Simulation(scene, SolverConfig(progress=False, **solver))
+    with pytest.raises(SimulationDiverged) as info:
+        sim.advance_to(scene.end_time)
+    return info.value
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_particle_inside_the_floor_is_a_penetration(dim):
+    sc = _tank_with_floor(dim)
+    pos = np.array(sc.fluid_pos)
+    k = int(np.argmin(np.abs(pos - 0.1).sum(1) - pos[:, -1]))   # a bottom particle mid-tank
+    pos[k, -1] = -1.5 * DX                   # on the second wall layer: Σ V W ≈ 0.97
+    exc = _stopped(dataclasses.replace(sc, fluid_pos=frozen_array(pos)))
+    assert exc.criterion == STATUS_NAMES[STATUS_PENETRATION]
+    assert exc.particles[0] == k and exc.step == 1
+    assert "Σ V W" in exc.details
+
+
+def test_a_particle_faster_than_the_speed_limit_stops_the_run():
+    sc = _tank_with_floor(2)
+    vel = np.zeros_like(sc.fluid_vel)
+    vel[7] = (12.0, 0.0)                     # 1.2 c0
+    exc = _stopped(dataclasses.replace(sc, fluid_vel=frozen_array(vel)), energy_limit=1e3)
+    assert exc.criterion == STATUS_NAMES[STATUS_SPEED]
+    assert exc.particles[0] == 7 and exc.step == 1
+    # the same particle at 0.9 c0 is allowed: the run goes on (one sample period)
+    vel[7] = (9.0, 0.0)
+    sim = Simulation(dataclasses.replace(sc, fluid_vel=frozen_array(vel)),
+                     SolverConfig(progress=False, energy_limit=1e3))
+    sim.advance_to(1e-3)
+
+
+def test_kinetic_energy_above_the_limit_stops_the_run():
+    sc = _tank_with_floor(2)
+    # every particle at 1.5 u_max (well below c0): E_k = 2.25 × ½ M u_max²
+    vel = np.tile([1.5, 0.0], (sc.n_fluid, 1))
+    exc = _stopped(dataclasses.replace(sc, fluid_vel=frozen_array(vel)))
+    assert exc.criterion == STATUS_NAMES[STATUS_ENERGY]
+    assert "kinetic energy" in exc.details and exc.step == 1
+    # with the limit raised above 2.25 the same run is accepted
+    sim = Simulation(dataclasses.replace(sc, fluid_vel=frozen_array(vel)),
+                     SolverConfig(progress=False, energy_limit=3.0))
+    sim.advance_to(1e-3)
+
+
+def test_the_resting_tank_trips_no_criterion():
+    sim = Simulation(_tank_with_floor(2), SolverConfig(progress=False))
+    sim.advance_to(0.01)
+    # Σ V W of the first layer at a flat floor is 0.25 (h = 1.5 Δx), far below the 0.8 limit
+    assert 0.2 < sim.fluid.wall_sum.max() < 0.35
