@@ -12,6 +12,7 @@ include: "workflow/rules/gauges.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/evidence.smk"
 
 
 rule all:

@@ -9,6 +9,10 @@ the least disturbed) together with the median.  A size ladder (≈15k, 60k,
 compile time and the start-up of a second CLI process (cache hit) are timed in
 fresh processes.
 
+The feature costs (a moving body, gauges, each correction, 3D against 2D) are
+measured against the same bare scene, so that "skip what a scene does not need" is
+a number.
+
 Usage: python benchmarks/throughput.py [--quick]  → benchmarks/results/throughput.json
 """
 
@@ -78,9 +82,9 @@ def interleaved(runs: dict, steps: int, rounds: int) -> dict:
     return {key: (min(v), float(np.median(v))) for key, v in per.items()}
 
 
-def with_body_and_gauges(sim: Simulation) -> Simulation:
-    """The benchmark scene plus a 0.3 m box moving at 2 m/s into the column and
-    10 gauges on its faces, each evaluated for 7 ratios Π."""
+def with_body_and_gauges(sim: Simulation, *, gauges: bool = True) -> Simulation:
+    """The benchmark scene plus a 0.3 m box moving at 2 m/s into the column and (if
+    ``gauges``) 10 gauges on its faces, each evaluated for 7 ratios Π."""
     import dataclasses
 
     from sphstudy.geometry import box_particles
@@ -92,12 +96,13 @@ def with_body_and_gauges(sim: Simulation) -> Simulation:
     body = BodySpec(name="box", local=frozen_array(local), position=frozen_array(x0),
                     motion=Motion.constant_velocity(x0, (0.0, -2.0)))
     keep = ~np.all(np.abs(sc.fluid_pos - x0) < 0.15 + sc.spacing, axis=1)
-    gauges = tuple(GaugeSpec(name=f"G{i}", body=0, position=frozen_array(p)) for i, p in
-                   enumerate(np.column_stack([np.linspace(-0.15, 0.15, 10), np.full(10, -0.15)])))
+    specs = tuple(GaugeSpec(name=f"G{i}", body=0, position=frozen_array(p)) for i, p in
+                  enumerate(np.column_stack([np.linspace(-0.15, 0.15, 10), np.full(10, -0.15)])))
     scene = dataclasses.replace(sc, fluid_pos=frozen_array(sc.fluid_pos[keep]),
                                 fluid_vel=frozen_array(sc.fluid_vel[keep]),
                                 fluid_depth=frozen_array(sc.fluid_depth[keep]), bodies=(body,),
-                                gauges=gauges, ratios=(1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 10.0))
+                                gauges=specs if gauges else (),
+                                ratios=(1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 10.0))
     return Simulation(scene, sim.cfg)
 
 
@@ -112,18 +117,49 @@ def time_sampled(sim: Simulation, steps: int, rate: float) -> float:
     return (time.perf_counter() - t0) / (sim.steps - start)
 
 
+def hydrostatic(dimension: int, spacing: float) -> Simulation:
+    """A still 1 m tank (h = 1.3 Δx) for the 3D-against-2D cost per particle."""
+    cfg = make_run_config("hydrostatic", {"dimension": dimension, "spacing": spacing,
+                                          "h_factor": 1.3, "progress": False})
+    return Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+                      cfg.solver)
+
+
 def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
-    """Cost of one moving body and 10 gauges × 7 Π sampled at 20 kHz against the bare engine."""
-    feat = with_body_and_gauges(base)
+    """Cost per fluid particle-step of each optional feature against the bare dam break
+    (2 threads, interleaved rounds, best batch): a moving body; the body plus 10 gauges
+    × 7 Π sampled at 20 kHz with contact pressures; each correction; and a 3D against a
+    2D still tank of about the same particle count (also per pair interaction)."""
+    import dataclasses
+    spacing = base.scene.spacing
+    sims = {"bare": base, "body": with_body_and_gauges(base, gauges=False),
+            "body_gauges": with_body_and_gauges(base)}
+    for corr in ("shepard", "rusanov", "delta"):
+        sims[corr] = Simulation(base.scene, dataclasses.replace(base.cfg, correction=corr))
+    sims["hydrostatic_2d"] = hydrostatic(2, 0.005)
+    sims["hydrostatic_3d"] = hydrostatic(3, 0.029)
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
-    feat.advance_to(feat.t + 1e-4)
-    bare, loaded = [], []
+    for sim in sims.values():
+        sim.advance_to(sim.t + 1e-4)
+    per = {key: [] for key in sims}
     for _ in range(rounds):
-        bare.append(time_batch(base, steps))
-        loaded.append(time_sampled(feat, steps, 20000.0))
-    return {"bare_ms_per_step": min(bare) * 1e3, "body_and_gauges_ms_per_step": min(loaded) * 1e3,
-            "extra_cost": min(loaded) * base.scene.n_fluid / (min(bare) * feat.scene.n_fluid) - 1,
-            "gauges": 10, "ratios": 7, "sample_rate_hz": 20000.0}
+        for key, sim in sims.items():
+            per[key].append(time_sampled(sim, steps, 20000.0) if key == "body_gauges"
+                            else time_batch(sim, steps))
+    ns = {key: min(v) / sims[key].scene.n_fluid * 1e9 for key, v in per.items()}
+    out = {"spacing": spacing, "gauges": 10, "ratios": 7, "sample_rate_hz": 20000.0,
+           "ns_per_particle_step": ns,
+           "extra_cost": {key: ns[key] / ns["bare"] - 1.0
+                          for key in ("body", "body_gauges", "shepard", "rusanov", "delta")}}
+    nb2, nb3 = mean_neighbours(sims["hydrostatic_2d"]), mean_neighbours(sims["hydrostatic_3d"])
+    out["dimension"] = {"n_fluid_2d": sims["hydrostatic_2d"].scene.n_fluid,
+                        "n_fluid_3d": sims["hydrostatic_3d"].scene.n_fluid,
+                        "mean_neighbours_2d": nb2, "mean_neighbours_3d": nb3,
+                        "cost_ratio_3d_2d_per_particle": ns["hydrostatic_3d"]
+                        / ns["hydrostatic_2d"],
+                        "ns_per_pair_2d": ns["hydrostatic_2d"] / nb2,
+                        "ns_per_pair_3d": ns["hydrostatic_3d"] / nb3}
+    return out
 
 
 def state_bytes(sim: Simulation) -> int:
@@ -181,9 +217,13 @@ def main() -> None:
 
     result["features"] = feature_cost(sim, steps, batches)
     fc = result["features"]
-    print(f"one moving body + 10 gauges x 7 ratios at 20 kHz: {fc['bare_ms_per_step']:.2f} -> "
-          f"{fc['body_and_gauges_ms_per_step']:.2f} ms/step, extra cost per particle-step "
-          f"{fc['extra_cost'] * 100:+.1f} %")
+    print("extra cost per fluid particle-step against the bare dam break: "
+          + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["extra_cost"].items()))
+    dm = fc["dimension"]
+    print(f"3D vs 2D still tank ({dm['n_fluid_3d']} / {dm['n_fluid_2d']} particles, "
+          f"{dm['mean_neighbours_3d']:.0f} / {dm['mean_neighbours_2d']:.0f} neighbours): "
+          f"{dm['cost_ratio_3d_2d_per_particle']:.2f}x per particle-step, "
+          f"{dm['ns_per_pair_3d']:.2f} / {dm['ns_per_pair_2d']:.2f} ns per pair")
 
     rungs = {dx: build(dx) for dx in ([0.0116, 0.0058] if args.quick
                                       else [0.0116, 0.0058, 0.0029])}

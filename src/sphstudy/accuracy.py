@@ -20,13 +20,18 @@ def _scene_params(ds: xr.Dataset) -> dict:
     return json.loads(ds.attrs["config"])["params"]
 
 
-def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0, cfc: float = 1000.0) -> dict:
+def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
+                      cfc: float | None = 1000.0) -> dict:
     """Per gauge of a ``wedge2d`` run: peak (raw and CFC-filtered) and arrival errors.
 
-    Returns ``{gauge: {"peak_raw": e, "peak_cfc": e, "arrival": e, "x": m}}`` with
-    relative errors (1) of the Π = ``ratio`` gauge's peak against the Zhao–Faltinsen
-    peak (10°; Wagner's ½ρċ² at other angles) and of the raw peak's time against
-    Wagner's contact time at the gauge's horizontal position x.
+    Returns ``{gauge: {"peak_raw", "peak_cfc", "arrival", "arrival_cfc": e, "x": m}}``
+    with relative errors (1) of the Π = ``ratio`` gauge's peak against the
+    Zhao–Faltinsen peak (10°; Wagner's ½ρċ² at other angles) and of the raw and the
+    filtered peak's time against Wagner's contact time at the gauge's horizontal
+    position x (the J211 filter runs forward and backward, so it shifts no peak in
+    time; it keeps a single noise spike from deciding the arrival).  ``cfc`` None
+    skips the filter (the *_cfc entries NaN), for runs sampled below the 10 kHz
+    that CFC 1000 needs.
     """
     p = _scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
@@ -38,17 +43,19 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0, cfc: float = 1000.0
     out = {}
     for k, name in enumerate(ds.gauge.values):
         raw = ds.p_gauge.sel(gauge=name, ratio=ratio).values
+        entry = dict.fromkeys(("peak_raw", "peak_cfc", "arrival", "arrival_cfc", "x"), math.nan)
+        out[str(name)] = entry
         if not np.any(np.isfinite(raw)):
-            out[str(name)] = {"peak_raw": math.nan, "peak_cfc": math.nan, "arrival": math.nan,
-                              "x": math.nan}
             continue
-        filtered = cfc_filter(raw, cfc=cfc, sample_rate=rate)
         s = float(p["gauges"][k])
-        x = s * math.cos(math.radians(beta))
+        entry["x"] = x = s * math.cos(math.radians(beta))
         t_ref = float(theory.wagner_contact_time(x, beta, v))
-        out[str(name)] = {"peak_raw": float(np.nanmax(raw)) / ref - 1.0,
-                          "peak_cfc": float(np.nanmax(filtered)) / ref - 1.0,
-                          "arrival": float(t[np.nanargmax(raw)]) / t_ref - 1.0, "x": x}
+        entry["peak_raw"] = float(np.nanmax(raw)) / ref - 1.0
+        entry["arrival"] = float(t[np.nanargmax(raw)]) / t_ref - 1.0
+        if cfc is not None:
+            filtered = cfc_filter(raw, cfc=cfc, sample_rate=rate)
+            entry["peak_cfc"] = float(np.nanmax(filtered)) / ref - 1.0
+            entry["arrival_cfc"] = float(t[np.nanargmax(filtered)]) / t_ref - 1.0
     return out
 
 

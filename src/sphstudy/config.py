@@ -134,9 +134,13 @@ class SolverConfig:
     speed_limit: float = spec(1.0, "run stops if a fluid particle is faster than this × c0 "
                               "(weak compressibility needs Mach ≪ 1)", lo=0.0, hi=100.0,
                               lo_open=True)
-    energy_limit: float = spec(1.0, "run stops if the fluid's kinetic energy exceeds this × "
-                               "½ M u_max² (all the fluid at the scene's expected maximum "
-                               "flow speed)", lo=0.0, hi=1e6, lo_open=True)
+    # measured peak (E_k − slack) / supplied: 0.46-0.67 for the impact scenes, 0.97-1.0 for
+    # the dam break (its walls are not exactly energy-conserving), 1.7-5 for the stress-map
+    # runs whose wedge force came out 2-28 × Wagner's while no other criterion fired
+    energy_limit: float = spec(1.25, "run stops if the fluid's kinetic energy exceeds this × "
+                               "the energy supplied to it (initial kinetic energy, work of "
+                               "moving walls and bodies, potential and elastic energy "
+                               "released) + 1e-3 × ½ M u_max²", lo=0.0, hi=1e6, lo_open=True)
     correction: str = spec("none", "pressure correction: none, shepard (density "
                            "re-initialisation every shepard_every steps, paper eq. 3), rusanov "
                            "(acoustic Riemann flux, paper eqs. 4-6) or delta (δ-SPH density "

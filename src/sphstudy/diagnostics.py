@@ -47,11 +47,15 @@ def diagnose(sim, status: int) -> SimulationDiverged:
                    + "; ".join(f"id {f.ids[i]} Σ V W = {f.wall_sum[i]:.3f} at "
                                f"{np.round(f.pos[i], 4).tolist()} m" for i in idx))
     elif status in (STATUS_SPEED, STATUS_ENERGY):
+        from .numerics.integrate import energy_supplied, fluid_energies
         speed = np.linalg.norm(f.vel, axis=1)
         idx = _worst(speed)
-        ek = 0.5 * math.fsum(f.mass * speed * speed)
-        details = (f"speed limit {math.sqrt(prm.v2_max):.4g} m/s, kinetic energy {ek:.4g} "
-                   f"(limit {prm.ek_max:.4g}) J or J/m; fastest "
+        ek, ep, ee = fluid_energies(f.pos, f.vel, f.rho, f.mass, prm)
+        supplied = energy_supplied(ep, ee, float(sim.bodies.work_in[0]), prm)
+        details = (f"speed limit {math.sqrt(prm.v2_max):.4g} m/s; kinetic energy {ek:.4g} "
+                   f"against {supplied:.4g} supplied (work of moving walls "
+                   f"{sim.bodies.work_in[0]:.4g}), limit {prm.energy_ratio:g} × supplied + "
+                   f"{prm.energy_floor:.3g} (J, J/m in 2D); fastest "
                    + "; ".join(f"id {f.ids[i]} |v| = {speed[i]:.4g} m/s at "
                                f"{np.round(f.pos[i], 4).tolist()} m" for i in idx))
     elif status == STATUS_DENSITY_BAND:

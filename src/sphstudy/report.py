@@ -131,6 +131,74 @@ def plot_pressure_fields(run_files: list[str | Path], *, time: float, out: str |
     return _save(fig, out)
 
 
+def plot_cost_vs_error(table: pd.DataFrame, out: str | Path) -> Path:
+    """Log–log error against solver wall time of the wedge ladder, a line per correction:
+    the vertical force's L2 error (Wagner) and the |P2 peak error| (Π = 2, raw)."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for corr, grp in table.groupby("correction"):
+        grp = grp.sort_values("wall_s")
+        axes[0].loglog(grp.wall_s, grp.force_l2_wagner, marker="o", label=corr)
+        axes[1].loglog(grp.wall_s, np.abs(grp.P2_peak_raw), marker="o", label=corr)
+    axes[0].set(xlabel="solver wall time (s)", ylabel="force L2 error vs Wagner",
+                title="vertical force, wetting phase")
+    axes[1].set(xlabel="solver wall time (s)", ylabel="|P2 peak error| vs Zhao–Faltinsen",
+                title="P2, Π = 2, raw")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    return _save(fig, out)
+
+
+#: short labels of the engine's stop criteria in the stability map
+_CRITERION_LABEL = {"non-finite position, velocity or density": "NaN",
+                    "density outside the allowed band": "ρ",
+                    "time step fell below the floor": "Δt",
+                    "particle left the computational domain": "out",
+                    "fluid particle inside a wall or body": "pen",
+                    "particle speed above the speed limit (a fraction of c0)": "v",
+                    "kinetic-energy blow-up": "Ek"}
+_SWEEPS = (("c0_factor", "wedge2d", "c0 / u_max (wedge)"),
+           ("alpha", "wedge2d", "artificial viscosity α (wedge)"),
+           ("speed", "wedge2d", "wedge impact speed (m/s)"),
+           ("resolution", "wedge2d", "wedge spacing (m)"),
+           ("speed", "flat_plate2d", "plate impact speed |v| (m/s)"))
+
+
+def plot_stability_map(table: pd.DataFrame, out: str | Path) -> Path:
+    """Stability maps: a row per correction, a panel per parameter mapped against the CFL
+    number.  Green circle: stable; red cross: stopped by the engine, labelled with the
+    criterion's short name (NaN, ρ, Δt, out, pen, v, Ek)."""
+    corrections = list(dict.fromkeys(table.correction))
+    fig, axes = plt.subplots(len(corrections), len(_SWEEPS),
+                             figsize=(3.3 * len(_SWEEPS), 2.5 * len(corrections)),
+                             squeeze=False, constrained_layout=True)
+    for row, corr in zip(axes, corrections):
+        for ax, (sweep, scene, label) in zip(row, _SWEEPS):
+            sub = table[(table.correction == corr) & (table.scene == scene)
+                        & (table.sweep == sweep)]
+            ycol = {"c0_factor": "c0_factor", "alpha": "alpha"}.get(sweep, sweep)
+            values = sorted(sub[ycol].unique())
+            y = sub[ycol].map({v: k for k, v in enumerate(values)})
+            ok = (sub.status == "stable").to_numpy()
+            ax.scatter(sub.cfl[ok], y[ok], marker="o", color="tab:green", s=36)
+            ax.scatter(sub.cfl[~ok], y[~ok], marker="x", color="tab:red", s=46)
+            for xv, yv, crit, st in zip(sub.cfl, y, sub.criterion.fillna(""), sub.status):
+                if st != "stable":
+                    ax.annotate(_CRITERION_LABEL.get(crit, "?"), (xv, yv), fontsize=7,
+                                xytext=(3, 3), textcoords="offset points", color="tab:red")
+            ax.set_xscale("log")
+            ax.set_xticks(sorted(sub.cfl.unique()), [f"{c:g}" for c in sorted(sub.cfl.unique())])
+            ax.minorticks_off()
+            ax.set_yticks(range(len(values)), [f"{v:g}" for v in values])
+            ax.set_ylim(-0.6, len(values) - 0.4)
+            ax.set_title(f"{corr}: {label}", fontsize=8)
+            ax.grid(True, alpha=0.3)
+        row[0].set_ylabel("value")
+    for ax in axes[-1]:
+        ax.set_xlabel("CFL number", fontsize=8)
+    return _save(fig, out)
+
+
 def _finest(ds: xr.Dataset) -> float:
     """The finest resolution value of a study (smallest spacing, largest b/s)."""
     values = ds.resolution.values

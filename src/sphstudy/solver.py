@@ -14,11 +14,16 @@ from .config import SolverConfig
 from .diagnostics import SimulationDiverged, diagnose
 from .numerics.gauges import gauge_pressure
 from .numerics.integrate import (advance, body_accelerations, build_boundary_cells,
+                                 fluid_energies,
                                  evaluate_loads, evaluate_rates, place_body_particles)
 from .numerics.smoothing import wendland_c2_alpha
 from .scenes.base import SceneDescription
 from .state import (BODY_DYNAMIC, BODY_FIXED, BODY_PRESCRIBED, STATUS_OK, Bodies, Params,
                     empty_boundary, empty_fluid, make_grid, make_scratch)
+
+#: absolute slack of the energy check, as a fraction of ½ M u_max² (all the fluid at the
+#: scene's expected maximum speed): keeps round-off in a fluid at rest from tripping it
+ENERGY_FLOOR = 1e-3
 
 MOTION_MODES = {"fixed": BODY_FIXED, "prescribed": BODY_PRESCRIBED, "dynamic": BODY_DYNAMIC}
 
@@ -58,9 +63,9 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         dt_max=dt_acoustic * 10.0, dt_floor=cfg.dt_floor_ratio * dt_acoustic,
         rho_lo=cfg.rho0 * (1.0 - min(cfg.density_band, 0.999)),
         rho_hi=cfg.rho0 * (1.0 + cfg.density_band), wall_sum_max=cfg.wall_sum_limit,
-        v2_max=(cfg.speed_limit * c0) ** 2,
-        ek_max=cfg.energy_limit * 0.5 * cfg.rho0 * scene.spacing ** scene.dimension
-        * scene.n_fluid * scene.u_max ** 2,
+        v2_max=(cfg.speed_limit * c0) ** 2, energy_ratio=cfg.energy_limit,
+        energy_floor=ENERGY_FLOOR * 0.5 * cfg.rho0 * scene.spacing ** scene.dimension
+        * scene.n_fluid * scene.u_max ** 2, ek0=0.0, ep0=0.0, ee0=0.0,
         p_wall_min=cfg.p0 + cfg.wall_min_pressure,
         p_min=cfg.cavitation_pressure,
         rho_cav=float(inverse_tait(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
@@ -98,6 +103,9 @@ class Simulation:
         self.boundary = empty_boundary(nb, d)
         self.bodies = make_bodies(scene)
         self._initial_state()
+        f = self.fluid
+        ek0, ep0, ee0 = fluid_energies(f.pos, f.vel, f.rho, f.mass, self.prm)
+        self.prm = self.prm._replace(ek0=ek0, ep0=ep0, ee0=ee0)
         self.grid = make_grid(self.prm.dom_lo, self.prm.dom_hi, 2.0 * self.prm.h,
                               cfg.cell_reach, n, nb, sort_blocks=numba.get_num_threads())
         self.scratch = make_scratch(n, d)
@@ -252,7 +260,7 @@ def make_bodies(scene: SceneDescription) -> Bodies:
         acc=np.zeros((nbody, d)), angle=np.array([b.angle for b in scene.bodies], float),
         omega=np.array([b.motion.omega for b in scene.bodies], float), alpha=np.zeros(nbody),
         vel_half=np.zeros((nbody, d)), omega_half=np.zeros(nbody), force=np.zeros((nbody, d)),
-        moment=np.zeros(nbody), tab_start=start, tab_t=cat(0, ()), tab_x=cat(1, (d,)),
+        moment=np.zeros(nbody), work_in=np.zeros(1), tab_start=start, tab_t=cat(0, ()), tab_x=cat(1, (d,)),
         tab_v=cat(2, (d,)), tab_angle=cat(3, ()), tab_omega=cat(4, ()))
 
 

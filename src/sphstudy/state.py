@@ -49,6 +49,8 @@ class Fluid(NamedTuple):
     wall_sum : (n,) Σ_b V_b W_ib over wall/body particles (penetration check):
         0 away from walls, about 0.25 for the first layer at a flat wall, 0.5 on
         the wall surface, → 1 inside the wall.
+    wall_power : (n,) W/kg, Σ_b a_ib · v_b: power of the moving walls' and bodies'
+        forces on the particle per unit mass (energy check).
     vel_half, rho_half : half-step scratch of the integrator.
     packed : (n, 2 dim + 4) neighbour rows in cell order (see numerics.interactions).
     """
@@ -64,6 +66,7 @@ class Fluid(NamedTuple):
     cs: np.ndarray
     mu: np.ndarray
     wall_sum: np.ndarray
+    wall_power: np.ndarray
     vel_half: np.ndarray
     rho_half: np.ndarray
     packed: np.ndarray
@@ -111,7 +114,8 @@ class Bodies(NamedTuple):
     pitch is free (dynamic bodies).  gravity : (nbody,) 1.0 where gravity acts.
     vel, acc (nbody, dim); omega rad/s, alpha rad/s²; vel_half, omega_half :
     integrator scratch.  force (nbody, dim) N and moment (nbody,) N·m: the
-    hydrodynamic load of the last evaluation.  Prescribed motion tables:
+    hydrodynamic load of the last evaluation.  work_in : (1,) J (J/m in 2D), the work
+    done on the fluid by all moving walls and bodies since t = 0 (energy check).  Prescribed motion tables:
     rows tab_start[b]:tab_start[b+1] of tab_t (s), tab_x (m), tab_v (m/s),
     tab_angle (rad), tab_omega (rad/s), linearly interpolated.
     """
@@ -131,6 +135,7 @@ class Bodies(NamedTuple):
     omega_half: np.ndarray
     force: np.ndarray
     moment: np.ndarray
+    work_in: np.ndarray
     tab_start: np.ndarray
     tab_t: np.ndarray
     tab_x: np.ndarray
@@ -194,7 +199,11 @@ class Params(NamedTuple):
     rho_hi: float
     wall_sum_max: float  # a fluid particle with Σ_b V_b W_ib above this is inside a wall
     v2_max: float       # (speed limit)², m²/s²; a faster particle stops the run
-    ek_max: float       # kinetic-energy limit of the fluid, J (J/m in 2D)
+    energy_ratio: float  # E_k may not exceed this × the energy supplied (+ energy_floor)
+    energy_floor: float  # J (J/m in 2D), absolute slack of the energy check
+    ek0: float          # initial kinetic energy of the fluid, J (J/m in 2D)
+    ep0: float          # initial potential energy Σ m g z, J
+    ee0: float          # initial elastic energy Σ m e(ρ), J
     p_min: float        # cavitation floor of the fluid pressure relative to p0, Pa
     rho_cav: float      # density at that floor (ρ is clipped there), kg/m³
     p_wall_min: float   # floor of pressures acting across a wall, Pa
@@ -217,7 +226,8 @@ def empty_fluid(n: int, dim: int) -> Fluid:
     sca = lambda: np.zeros(n)  # noqa: E731
     return Fluid(pos=vec(), vel=vec(), rho=sca(), mass=sca(),
                  ids=np.arange(n, dtype=np.int64), acc=vec(), drho=sca(),
-                 p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), vel_half=vec(), rho_half=sca(),
+                 p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), wall_power=sca(),
+                 vel_half=vec(), rho_half=sca(),
                  packed=np.zeros((n, 2 * dim + 4)))
 
 

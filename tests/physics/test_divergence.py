@@ -66,17 +66,33 @@ def test_a_particle_faster_than_the_speed_limit_stops_the_run():
     sim.advance_to(1e-3)
 
 
-def test_kinetic_energy_above_the_limit_stops_the_run():
+def test_kinetic_energy_from_nowhere_stops_the_run():
     sc = _tank_with_floor(2)
-    # every particle at 1.5 u_max (well below c0): E_k = 2.25 × ½ M u_max²
-    vel = np.tile([1.5, 0.0], (sc.n_fluid, 1))
-    exc = _stopped(dataclasses.replace(sc, fluid_vel=frozen_array(vel)))
+    sim = Simulation(sc, SolverConfig(progress=False))
+    # kinetic energy that no source supplied (the tank started at rest, no wall moves):
+    # every particle at 0.5 m/s after the start, 0.25 × ½ M u_max², far above the floor
+    sim.fluid.vel[:, 0] = 0.5
+    with pytest.raises(SimulationDiverged) as info:
+        sim.advance_to(sc.end_time)
+    exc = info.value
     assert exc.criterion == STATUS_NAMES[STATUS_ENERGY]
-    assert "kinetic energy" in exc.details and exc.step == 1
-    # with the limit raised above 2.25 the same run is accepted
+    assert "kinetic energy" in exc.details and "supplied" in exc.details and exc.step == 1
+    # the same velocities as the initial condition are supplied energy: the run goes on
+    vel = np.tile([0.5, 0.0], (sc.n_fluid, 1))
     sim = Simulation(dataclasses.replace(sc, fluid_vel=frozen_array(vel)),
-                     SolverConfig(progress=False, energy_limit=3.0))
+                     SolverConfig(progress=False))
     sim.advance_to(1e-3)
+
+
+def test_a_real_blow_up_is_stopped_by_the_energy_check():
+    import sphstudy
+    # CFL 1 on the coarse wedge: the stress map's unstable corner.  The old absolute
+    # bound (½ M u_max²) let it run to 13 ms; energy from nowhere stops it much earlier
+    with pytest.raises(SimulationDiverged) as info:
+        sphstudy.run("wedge2d", spacing=0.02, cfl=1.0, ratios="2", sample_rate=2000.0,
+                     threads=1, progress=False)
+    assert info.value.criterion == STATUS_NAMES[STATUS_ENERGY]
+    assert info.value.time < 0.013
 
 
 def test_the_resting_tank_trips_no_criterion():

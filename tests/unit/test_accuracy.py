@@ -42,6 +42,8 @@ def test_peak_errors_are_zero_on_a_pulse_of_the_reference_at_wagner_time(wedge_r
         assert e["peak_raw"] == pytest.approx(0.0, abs=1e-12)
         assert abs(e["peak_cfc"]) < 0.005
         assert abs(e["arrival"]) < 0.5 / 20000.0 / 0.0037     # half a sample at P1's 3.7 ms
+        assert abs(e["arrival_cfc"]) < 0.5 / 20000.0 / 0.0037  # zero-phase filter: no delay
+    assert np.isnan(accuracy.wedge_peak_errors(ds, cfc=None)["P1"]["arrival_cfc"])
 
 
 def test_metrics_of_a_real_coarse_run_are_finite(wedge_run):

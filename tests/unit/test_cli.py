@@ -77,3 +77,15 @@ def test_impact_scenes_run_from_the_cli(tmp_path, capsys, scene, sets):
         assert "p_gauge" in ds and "p_contact" in ds and ds.attrs["scene"] == scene
     assert main(["scenes", "--describe", scene]) == 0
     assert "ratios" in capsys.readouterr().out
+
+
+def test_diverging_run_exits_3_with_a_diagnosis_and_writes_nothing(tmp_path, capsys):
+    # CFL 1.5 with a stiff EOS is far past the acoustic limit: the stress map shows this
+    # wedge blowing up within a millisecond; the engine must stop it, not write NaN
+    out = tmp_path / "w.nc"
+    code = main(["run", "wedge2d", "--set", "spacing=0.02", "--set", "cfl=1.5",
+                 "--set", "c0_factor=40", "--quiet", "--out", str(out)])
+    assert code == 3
+    err = capsys.readouterr().err
+    assert "diverged at step" in err and "worst particles" in err
+    assert not list(tmp_path.iterdir())

@@ -49,6 +49,9 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
     assert "Congratulations" in lint.stdout + lint.stderr
     for cfg in ("config.yaml", "quick.yaml", "paper.yaml"):
         _snakemake(tmp, "-n", "--cores", "2", "--configfile", f"config/{cfg}")
+    # the evidence rules are not part of `all`; they run by name
+    dry = _snakemake(tmp, "-n", "--cores", "2", "evidence").stdout
+    assert "cost_vs_error" in dry and "stability" in dry
 
 
 @pytest.mark.parametrize("changes,key", [
@@ -56,6 +59,7 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
     ({"ratios": []}, "ratios"),
     ({"ratios": [0.5, 2]}, "ratios"),
     ({"corrections": ["none", "xsph"]}, "correction"),
+    ({"evidence": {"corrections": ["xsph"]}}, "evidence"),
 ])
 def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, changes, key):
     tmp = _copy_workflow(tmp_path)

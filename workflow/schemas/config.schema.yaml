@@ -7,6 +7,28 @@ type: object
 required: [out, threads, checkpoint_every, scenes, corrections, ratios, filters, report, peaks]
 additionalProperties: false
 properties:
+  evidence:
+    type: object
+    additionalProperties: false
+    description: settings of the evidence rules (cost_vs_error, stability); not run by `all`
+    properties:
+      spacings:
+        type: array
+        minItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+        description: wedge spacings of the cost-vs-error ladder, m
+      hydrostatic_spacings:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        description: spacings of the still-tank gauge ladder (H = 1 m), m
+      corrections:
+        type: array
+        minItems: 1
+        items: {enum: [none, shepard, rusanov, delta]}
+      threads:
+        type: integer
+        minimum: 1
   out:
     type: string
     description: folder for all results

@@ -20,7 +20,7 @@ from ..state import (BODY_DYNAMIC, BODY_PRESCRIBED, STATUS_DENSITY_BAND,
                      STATUS_DT_COLLAPSE, STATUS_ENERGY, STATUS_LEFT_DOMAIN, STATUS_NONFINITE,
                      STATUS_OK, STATUS_PENETRATION, STATUS_SPEED)
 from .interactions import (boundary_forces, fluid_rates_2d, fluid_rates_3d, pack_fluid,
-                           shepard_density, wall_state)
+                           shepard_density, tait_internal_energy, wall_state)
 from .neighbors import build_cell_list, gather, gather_rows
 
 
@@ -63,7 +63,7 @@ def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass,
     """Corrector of one particle and its checks.
 
     Returns the flags (non-finite, density out of band, out of domain, inside a
-    wall, faster than the speed limit) and its kinetic energy ½ m v² (J, J/m in 2D).
+    wall, faster than the speed limit) and its speed squared (m²/s²).
     """
     dim = pos.shape[1]
     if mass[i] == 0.0:
@@ -102,11 +102,12 @@ def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass,
     band = 1 if rho < prm.rho_lo or rho > prm.rho_hi else 0
     inside = 1 if wall_sum[i] > prm.wall_sum_max else 0
     fast = 1 if v2 > prm.v2_max else 0
-    return 0, band, 1 if outside else 0, inside, fast, 0.5 * mass[i] * v2
+    return 0, band, 1 if outside else 0, inside, fast, v2
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, dt, prm):
+def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wall_power, dt,
+            prm):
     """Second half kick and checks (arrays of the fluid bundle passed one by one).
 
     A particle that leaves the domain above prm.spray_z (spray off an impact)
@@ -114,8 +115,9 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, dt
     no longer interacts.  Returns the counts (non-finite, outside the density
     band, outside the domain below spray_z, inside a wall — wall_sum of the
     force evaluation above prm.wall_sum_max —, faster than the speed limit) and
-    the fluid's kinetic energy (J, J/m in 2D; a parallel sum, used only for the
-    check).
+    the fluid's energies after the step (J, J/m in 2D): kinetic Σ ½ m v²,
+    potential Σ m g z, elastic Σ m e(ρ), and the power of the moving walls on it
+    Σ m wall_power (W).  The sums are parallel reductions, used only for the checks.
     """
     n_bad = 0
     n_band = 0
@@ -123,17 +125,51 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, dt
     n_in = 0
     n_fast = 0
     ek = 0.0
+    ep = 0.0
+    ee = 0.0
+    pw = 0.0
+    dim = pos.shape[1]
     for i in prange(pos.shape[0]):
-        bad, band, out, inside, fast, e = _correct_particle(i, pos, vel, vel_half, acc, rho_arr,
-                                                            rho_half, drho, mass, wall_sum, dt,
-                                                            prm)
+        bad, band, out, inside, fast, v2 = _correct_particle(i, pos, vel, vel_half, acc,
+                                                             rho_arr, rho_half, drho, mass,
+                                                             wall_sum, dt, prm)
         n_bad += bad
         n_band += band
         n_out += out
         n_in += inside
         n_fast += fast
-        ek += e
-    return n_bad, n_band, n_out, n_in, n_fast, ek
+        if bad == 0 and mass[i] > 0.0:
+            ek += 0.5 * mass[i] * v2
+            ep += mass[i] * prm.g * pos[i, dim - 1]
+            ee += mass[i] * tait_internal_energy(rho_arr[i], prm)
+            pw += mass[i] * wall_power[i]
+    return n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def fluid_energies(pos, vel, rho, mass, prm):
+    """(kinetic Σ ½ m v², potential Σ m g z, elastic Σ m e(ρ)) of the fluid, J (J/m in 2D)."""
+    dim = pos.shape[1]
+    ek = 0.0
+    ep = 0.0
+    ee = 0.0
+    for i in prange(pos.shape[0]):
+        v2 = 0.0
+        for d in range(dim):
+            v2 += vel[i, d] * vel[i, d]
+        ek += 0.5 * mass[i] * v2
+        ep += mass[i] * prm.g * pos[i, dim - 1]
+        if mass[i] > 0.0:
+            ee += mass[i] * tait_internal_energy(rho[i], prm)
+    return ek, ep, ee
+
+
+@njit(cache=True)
+def energy_supplied(ep, ee, work_in, prm):
+    """Energy the fluid can have drawn on since t = 0 (J, J/m in 2D): its initial
+    kinetic energy, the work of the moving walls and bodies, and the potential and
+    elastic energy it has released since (each counted only when released)."""
+    return prm.ek0 + work_in + max(prm.ep0 - ep, 0.0) + max(prm.ee0 - ee, 0.0)
 
 
 @njit(cache=True)
@@ -171,9 +207,11 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder):
     wall_state(b.pos, b.vel, b.acc, b.vol, grid.b_order, f.packed, grid, prm, b.p, b.rho,
                b.wet, b.packed)
     if f.pos.shape[1] == 2:
-        fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum)
+        fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
+                       f.wall_power)
     else:
-        fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum)
+        fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
+                       f.wall_power)
 
 
 @njit(cache=True, inline="always")
@@ -309,8 +347,13 @@ def evaluate_loads(f, b, bd, grid, prm):
 
 
 @njit(cache=True)
-def step_status(n_bad, n_band, n_out, n_in, n_fast, ek, prm):
-    """Map the per-step failure counts to a status code (first failing criterion)."""
+def step_status(n_bad, n_band, n_out, n_in, n_fast, ek, supplied, prm):
+    """Map the per-step failure counts to a status code (first failing criterion).
+
+    Energy: the fluid's kinetic energy ek may not exceed prm.energy_ratio × the energy
+    supplied to it (:func:`energy_supplied`) + prm.energy_floor: SPH with artificial
+    viscosity only dissipates, so kinetic energy from nowhere is a numerical blow-up.
+    """
     if n_bad > 0:
         return STATUS_NONFINITE
     if n_out > 0:
@@ -319,7 +362,7 @@ def step_status(n_bad, n_band, n_out, n_in, n_fast, ek, prm):
         return STATUS_PENETRATION
     if n_fast > 0:
         return STATUS_SPEED
-    if ek > prm.ek_max:
+    if ek > prm.energy_ratio * supplied + prm.energy_floor:
         return STATUS_ENERGY
     if n_band > 0:
         return STATUS_DENSITY_BAND
@@ -358,9 +401,10 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
         evaluate_rates(f, b, grid, prm, scratch, reorder)
         if prm.dynamic or (prm.loads and last):
             evaluate_loads(f, b, bd, grid, prm)
-        n_bad, n_band, n_out, n_in, n_fast, ek = correct(f.pos, f.vel, f.vel_half, f.acc, f.rho,
-                                                         f.rho_half, f.drho, f.mass, f.wall_sum,
-                                                         dt, prm)
+        n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw = correct(
+            f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half, f.drho, f.mass, f.wall_sum,
+            f.wall_power, dt, prm)
+        bd.work_in[0] += pw * dt
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
         if prm.shepard_every > 0 and (step0 + steps + 1) % prm.shepard_every == 0:
@@ -368,7 +412,8 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             f.rho[:] = scratch.sca
         t = t_end if last else t + dt
         steps += 1
-        status = step_status(n_bad, n_band, n_out, n_in, n_fast, ek, prm)
+        status = step_status(n_bad, n_band, n_out, n_in, n_fast, ek,
+                             energy_supplied(ep, ee, bd.work_in[0], prm), prm)
         if status != STATUS_OK:
             break
     return t, steps, status, dt

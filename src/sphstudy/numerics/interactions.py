@@ -52,6 +52,24 @@ def tait_pressure(rho, prm):
     return max(prm.p0 + prm.B * (r7 - 1.0), prm.p0 + prm.p_min), prm.c0 * r3
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def tait_internal_energy(rho, prm):
+    """Specific elastic energy of the Tait EOS, e(ρ) = ∫_ρ0^ρ p/ρ'² dρ' (J/kg):
+
+    e = B/(ρ0 (γ − 1)) [(ρ/ρ0)^(γ−1) − 1] + (p0 − B)(1/ρ0 − 1/ρ),  ≈ c0² δ²/2 for
+    ρ = ρ0 (1 + δ).  The fluid's density never falls below the cavitation density
+    (it is clipped there), so the pressure floor does not enter.
+    """
+    ratio = rho / prm.rho0
+    if prm.gamma == 7.0:
+        r3 = ratio * ratio * ratio
+        rg1 = r3 * r3
+    else:
+        rg1 = ratio ** (prm.gamma - 1.0)
+    return (prm.B / (prm.rho0 * (prm.gamma - 1.0)) * (rg1 - 1.0)
+            + (prm.p0 - prm.B) * (1.0 / prm.rho0 - 1.0 / rho))
+
+
 @njit(cache=True, error_model="numpy")
 def tait_density(p, prm):
     """Inverse Tait EOS ρ(p) = ρ0 [1 + (p − p0)/B]^(1/γ), kg/m³ (floored at 1e-3 ρ0)."""
@@ -151,8 +169,10 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
                  alpha, prm, wall_pass):
     """Σ over the neighbours of a point among one packed particle set (2D).
 
-    Returns (ax, az, dρ, μmax, Σ V_j W_ij) in m/s², kg/m³/s, m/s, 1; the volume
-    sum (V_j = m_j/ρ_j, the penetration check) is only formed when ``wall_pass``.
+    Returns (ax, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1,
+    W/kg; the last two (V_j = m_j/ρ_j: the penetration check; a_ij · v_j: the power
+    per unit fluid mass of the wall particles' forces, zero for fixed walls) are only
+    formed when ``wall_pass``.
     """
     support2 = 4.0 * prm.h * prm.h
     nx = dims[0]
@@ -164,6 +184,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
     p_i = pr_i * rho_i * rho_i
     mumax = 0.0
     vw = 0.0
+    pw = 0.0
     for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[1])):
         a = start[iz * nx + max(cx - rc, 0)]
         b = start[iz * nx + min(cx + rc, nx - 1) + 1]
@@ -185,12 +206,13 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cz, dims, r
                                             pk[j, 7], prm)
                 if wall_pass:
                     vw += pk[j, 7] / pk[j, 4] * wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d)
+                    pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
                 mumax = max(mumax, mu)
     if dcoef > 0.0:
         dr += 2.0 * dcoef / rho_i * dd
     if prm.rusanov_eps > 0.0:
         dr += prm.rusanov_eps / (rho_i * cs_i) * rd
-    return ax, az, dr, mumax, vw
+    return ax, az, dr, mumax, vw, pw
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -198,7 +220,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
                  rc, dcoef, alpha, prm, wall_pass):
     """Σ over the neighbours of a point among one packed particle set (3D).
 
-    Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij) as :func:`_sum_rows_2d`.
+    Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) as :func:`_sum_rows_2d`.
     """
     support2 = 4.0 * prm.h * prm.h
     nx = dims[0]
@@ -212,6 +234,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
     p_i = pr_i * rho_i * rho_i
     mumax = 0.0
     vw = 0.0
+    pw = 0.0
     for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[2])):
         for iy in range(max(cy - rc, 0), min(cy + rc + 1, ny)):
             row = iy + ny * iz
@@ -239,18 +262,21 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, cx, cy
                     if wall_pass:
                         vw += pk[j, 9] / pk[j, 6] * wendland_c2(math.sqrt(r2), prm.h,
                                                                 prm.alpha_d)
+                        pw += cm * (rx * pk[j, 3] + ry * pk[j, 4] + rz * pk[j, 5])
                     mumax = max(mumax, mu)
     if dcoef > 0.0:
         dr += 2.0 * dcoef / rho_i * dd
     if prm.rusanov_eps > 0.0:
         dr += prm.rusanov_eps / (rho_i * cs_i) * rd
-    return ax, ay, az, dr, mumax, vw
+    return ax, ay, az, dr, mumax, vw, pw
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
+def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
-    and wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check).
+    wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check) and
+    wall_power = Σ_b a_ib · v_b (W/kg), the power of the moving walls' forces on the
+    particle per unit mass (energy check).
 
     fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
     particle (grid.f_order) and passed separately: numba's prange does not
@@ -270,22 +296,23 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
         cs_i = fpk[k, 6]
         cx = cell_coordinate(xi, lo[0], grid.inv_cell, dims[0])
         cz = cell_coordinate(zi, lo[1], grid.inv_cell, dims[1])
-        ax, az, dr, mu, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
+        ax, az, dr, mu, _, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
                                          grid.f_start, cx, cz, dims, rc, prm.delta_coef,
                                          prm.alpha, prm, False)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, bz, bdr, bmu, vw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
-                                            grid.b_start, cx, cz, dims, rc, 0.0,
-                                            prm.alpha_wall, prm, True)
+        bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
+                                                grid.b_start, cx, cz, dims, rc, 0.0,
+                                                prm.alpha_wall, prm, True)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
         drho[i] = dr + bdr
         mu_out[i] = max(mu, bmu)
         wall_sum[i] = vw
+        wall_power[i] = pw
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
+def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power):
     """As :func:`fluid_rates_2d` in 3D."""
     lo = grid.lo
     dims = grid.dims
@@ -304,19 +331,20 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum):
         cx = cell_coordinate(xi, lo[0], grid.inv_cell, dims[0])
         cy = cell_coordinate(yi, lo[1], grid.inv_cell, dims[1])
         cz = cell_coordinate(zi, lo[2], grid.inv_cell, dims[2])
-        ax, ay, az, dr, mu, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, fpk,
+        ax, ay, az, dr, mu, _, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, fpk,
                                              grid.f_start, cx, cy, cz, dims, rc,
                                              prm.delta_coef, prm.alpha, prm, False)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, by, bz, bdr, bmu, vw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw, cs_i,
-                                                bpk, grid.b_start, cx, cy, cz, dims, rc, 0.0,
-                                                prm.alpha_wall, prm, True)
+        bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
+                                                    cs_i, bpk, grid.b_start, cx, cy, cz, dims,
+                                                    rc, 0.0, prm.alpha_wall, prm, True)
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g
         drho[i] = dr + bdr
         mu_out[i] = max(mu, bmu)
         wall_sum[i] = vw
+        wall_power[i] = pw
 
 
 @njit(cache=True, error_model="numpy", inline="always")

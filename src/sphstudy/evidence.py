@@ -1,0 +1,315 @@
+"""Evidence that the engine is fast and accurate: the cost-vs-error ladder and the
+stability stress map (used by ``benchmarks/`` and by the workflow's evidence rules).
+
+Every function runs :func:`sphstudy.run` in this process and returns table rows of
+plain numbers (SI units, errors relative, 1).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import tracemalloc
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from . import accuracy
+from .config import make_run_config
+from .diagnostics import SimulationDiverged
+from .output import atomic_output
+from .run import run
+from .scenes import build_scene
+from .solver import sound_speed
+
+CORRECTIONS = ("none", "shepard", "rusanov", "delta")
+
+# ---------------------------------------------------------------- cost vs error
+
+
+def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
+                      end_time: float = 0.02) -> dict:
+    """One rung of the wedge ladder: errors (sphstudy.accuracy) and costs as a table row.
+
+    The 10° wedge at 3 m/s (wedge2d defaults, half model) runs to ``end_time`` (s; P3
+    at 0.45 m is wetted at 16.6 ms).  Costs: solver wall time (s), fluid particle-steps
+    per second, peak memory traced by Python's allocator (MB; numpy arrays included).
+    """
+    tracemalloc.start()
+    ds = run("wedge2d", spacing=spacing, correction=correction, end_time=end_time,
+             ratios="1,2,4", threads=threads, progress=False)
+    peak_mem = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    row = {"spacing_m": spacing, "h_m": float(ds.attrs["h"]), "correction": correction,
+           "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
+           "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads,
+           "peak_traced_MB": peak_mem / 2**20}
+    row["particle_steps_per_s"] = row["n_fluid"] * row["steps"] / row["wall_s"]
+    force = accuracy.wedge_force_errors(ds)
+    row["force_l2_wagner"], row["force_band"] = force["wagner"], force["band"]
+    for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
+        for key in ("peak_raw", "peak_cfc", "arrival", "arrival_cfc"):
+            row[f"{gauge}_{key}"] = e[key]
+    return row
+
+
+def cost_vs_error_table(spacings, corrections=CORRECTIONS, *, threads: int,
+                        echo=None) -> pd.DataFrame:
+    """The ladder: :func:`cost_vs_error_row` for every spacing (m) × correction.
+
+    ``echo`` (optional callable) receives a one-line summary after each run.
+    """
+    rows = []
+    for spacing in spacings:
+        for corr in corrections:
+            r = cost_vs_error_row(float(spacing), corr, threads=threads)
+            rows.append(r)
+            if echo is not None:
+                echo(f"dx {spacing:g} {corr:8s} {r['wall_s']:7.1f} s "
+                     f"{r['particle_steps_per_s'] / 1e6:5.2f} M p-steps/s  force L2 "
+                     f"{r['force_l2_wagner']:.3f} (band {r['force_band']:.3f})  P2 raw "
+                     f"{r['P2_peak_raw']:+.3f} cfc {r['P2_peak_cfc']:+.3f} "
+                     f"arrival {r['P2_arrival']:+.3f}")
+    return pd.DataFrame(rows)
+
+
+def hydrostatic_row(spacing: float, correction: str, *, threads: int,
+                    settle: float = 20.0) -> dict:
+    """One rung of the still-tank ladder: the centre-line gauges' largest relative
+    error against ρ0 g depth (sphstudy.accuracy.hydrostatic_gauge_error) per Π after
+    ``settle`` × √(H/g) of simulated time (H = 1 m, 2D), and the solver wall time (s)."""
+    end = settle * math.sqrt(1.0 / 9.81)
+    ds = run("hydrostatic", spacing=spacing, correction=correction, end_time=end,
+             sample_rate=10.0 / end, ratios="1,2,4", threads=threads, progress=False)
+    row = {"spacing_m": spacing, "particles_over_H": round(1.0 / spacing),
+           "correction": correction, "n_fluid": int(ds.attrs["n_fluid"]),
+           "steps": int(ds.attrs["steps"]), "wall_s": float(ds.attrs["wall_time_s"])}
+    for ratio in (1.0, 2.0, 4.0):
+        row[f"gauge_error_pi{ratio:g}"] = accuracy.hydrostatic_gauge_error(ds, ratio=ratio)
+    return row
+
+
+def hydrostatic_table(spacings, corrections=CORRECTIONS, *, threads: int,
+                      echo=None) -> pd.DataFrame:
+    """:func:`hydrostatic_row` for every spacing (m) × correction."""
+    rows = []
+    for spacing in spacings:
+        for corr in corrections:
+            rows.append(hydrostatic_row(float(spacing), corr, threads=threads))
+            if echo is not None:
+                r = rows[-1]
+                echo(f"still tank dx {spacing:g} {corr:8s} {r['wall_s']:6.1f} s  gauge error "
+                     f"Π=1 {r['gauge_error_pi1']:.4f} Π=2 {r['gauge_error_pi2']:.4f} "
+                     f"Π=4 {r['gauge_error_pi4']:.4f}")
+    return pd.DataFrame(rows)
+
+
+def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
+    """Observed order: slope of log|error| against log h per correction (least squares)."""
+    out = {}
+    for corr, grp in table.groupby("correction"):
+        err = np.abs(grp[column].to_numpy())
+        ok = err > 0
+        if ok.sum() >= 2:
+            out[corr] = float(np.polyfit(np.log(grp.h_m[ok]), np.log(err[ok]), 1)[0])
+    return out
+
+
+def monotone_over_last(table: pd.DataFrame, column: str, rungs: int = 3) -> dict[str, bool]:
+    """Whether |error| decreases strictly over the ``rungs`` finest rungs, per correction."""
+    out = {}
+    for corr, grp in table.sort_values("h_m", ascending=False).groupby("correction"):
+        err = np.abs(grp[column].to_numpy())[-rungs:]
+        out[corr] = bool(err.size == rungs and np.all(np.diff(err) < 0))
+    return out
+
+
+# ---------------------------------------------------------------- stability stress map
+
+#: base point of the stress runs: coarse, so that one run takes seconds
+STRESS_BASE = {
+    "wedge2d": {"spacing": 0.02, "velocity": 3.0},
+    "flat_plate2d": {"b_over_s": 10, "speed": math.hypot(13.35, 1.77)},
+}
+#: Smiley run 4's sink ratio vz/vx, kept when the plate's impact speed is varied, so
+#: that the flow is self-similar and a run covers the same travel in particle spacings
+PLATE_SINK_RATIO = 1.77 / 13.35
+STRESS_CFL = (0.1, 0.3, 0.6, 1.0, 1.5)          # CFL axis of the c0/u_max map
+STRESS_CFL_SWEEPS = (0.2, 0.6, 1.0)             # CFL axis of the other maps
+STRESS_C0_FACTOR = (3.0, 6.0, 10.0, 20.0, 40.0)
+STRESS_ALPHA = (0.0, 0.02, 0.05, 0.1, 0.2)
+STRESS_WEDGE_SPEED = (1.0, 3.0, 10.0, 20.0, 30.0)
+STRESS_PLATE_SPEED = (5.0, 13.47, 30.0, 60.0)
+STRESS_SPACING = (0.03, 0.02, 0.015)
+#: samples per run (the sample period is never shorter than the acoustic time step)
+STRESS_SAMPLES = 100
+
+
+@dataclass(frozen=True, kw_only=True)
+class StressCase:
+    """One run of the stress map: a scene, a correction and the varied settings.
+
+    sweep : the parameter mapped against the CFL number (c0_factor, alpha, speed,
+    resolution); cfl, c0_factor, alpha (1); speed : impact speed |v|, m/s; resolution :
+    spacing (m, wedge) or b/s (plate).  Settings not varied keep the scene's defaults
+    (α = 0.1 for the impact scenes).
+    """
+
+    scene: str
+    correction: str
+    sweep: str
+    cfl: float = 0.2
+    c0_factor: float = 10.0
+    alpha: float = 0.1
+    speed: float
+    resolution: float
+
+    @property
+    def case_id(self) -> str:
+        return (f"{self.scene}_{self.correction}_{self.sweep}_cfl{self.cfl:g}_c0f"
+                f"{self.c0_factor:g}_a{self.alpha:g}_v{self.speed:g}_r{self.resolution:g}")
+
+
+def stress_cases(corrections=CORRECTIONS) -> list[StressCase]:
+    """The stress map, per correction: maps of the CFL number against c0/u_max, α,
+    impact speed and resolution for the wedge, and against impact speed for the plate;
+    the settings not on a map keep the base point (STRESS_BASE, c0/u_max = 10, α = 0.1)."""
+    cases = []
+    w, pl = STRESS_BASE["wedge2d"], STRESS_BASE["flat_plate2d"]
+    for corr in corrections:
+        wedge = dict(scene="wedge2d", correction=corr, speed=w["velocity"],
+                     resolution=w["spacing"])
+        cases += [StressCase(**wedge, sweep="c0_factor", cfl=c, c0_factor=f)
+                  for f in STRESS_C0_FACTOR for c in STRESS_CFL]
+        for c in STRESS_CFL_SWEEPS:
+            cases += [StressCase(**wedge, sweep="alpha", cfl=c, alpha=a) for a in STRESS_ALPHA]
+            cases += [StressCase(**{**wedge, "speed": v}, sweep="speed", cfl=c)
+                      for v in STRESS_WEDGE_SPEED]
+            cases += [StressCase(**{**wedge, "resolution": s}, sweep="resolution", cfl=c)
+                      for s in STRESS_SPACING]
+            cases += [StressCase(scene="flat_plate2d", correction=corr, sweep="speed", cfl=c,
+                                 speed=v, resolution=pl["b_over_s"])
+                      for v in STRESS_PLATE_SPEED]
+    return cases
+
+
+def stress_settings(case: StressCase) -> dict:
+    """The ``sphstudy.run`` keyword settings of a stress case."""
+    s = {"correction": case.correction, "cfl": case.cfl, "c0_factor": case.c0_factor,
+         "alpha": case.alpha, "progress": False}
+    if case.scene == "wedge2d":
+        s.update(spacing=case.resolution, velocity=case.speed, ratios="2")
+    else:
+        vx = case.speed / math.hypot(1.0, PLATE_SINK_RATIO)
+        s.update(b_over_s=case.resolution, vx=vx, vz=vx * PLATE_SINK_RATIO, ratios="2")
+    cfg = make_run_config(case.scene, dict(s))
+    scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
+    dt_acoustic = cfg.solver.cfl * cfg.solver.h_factor * scene.spacing / sound_speed(
+        cfg.solver, scene.u_max)
+    s["sample_rate"] = min(STRESS_SAMPLES / scene.end_time, 1.0 / dt_acoustic)
+    return s
+
+
+def nan_outside_dry(ds: xr.Dataset, *, dry_sum: float) -> list[str]:
+    """Variables of a run that hold NaN where they should not: anywhere, except a gauge
+    pressure while its kernel sum is below ``dry_sum`` (the documented dry gauge)."""
+    bad = []
+    for name, var in ds.data_vars.items():
+        if var.dtype.kind != "f":
+            continue
+        nan = np.isnan(var.values)
+        if name == "p_gauge":
+            nan &= ~(ds.kernel_sum.values < dry_sum)
+        if nan.any():
+            bad.append(str(name))
+    return bad
+
+
+def stress_row(case: StressCase, *, threads: int) -> dict:
+    """Run one stress case and classify it.
+
+    stable : the run reached its end and no output variable holds NaN outside dry
+    gauge intervals.  unstable : the engine stopped it (:class:`SimulationDiverged`);
+    the row keeps its criterion, step, time (s) and worst particles.  A finished run
+    with NaN in its output would be classified ``nan_in_output`` (a defect of the
+    engine's detection, which the map must never show).  Stable wedge runs also get
+    their force L2 and P2 peak errors: stable is not the same as accurate.
+    """
+    row = {"case": case.case_id, **asdict(case)}
+    settings = stress_settings(case)
+    start = time.perf_counter()
+    try:
+        ds = run(case.scene, threads=threads, **settings)
+    except SimulationDiverged as exc:
+        row.update(status="unstable", criterion=exc.criterion, step=exc.step, time_s=exc.time,
+                   particles=" ".join(map(str, exc.particles)), details=exc.details)
+    else:
+        bad = nan_outside_dry(ds, dry_sum=0.1)
+        row.update(status="nan_in_output" if bad else "stable",
+                   criterion=", ".join(bad), step=int(ds.attrs["steps"]),
+                   time_s=float(ds.time.values[-1]), particles="", details="",
+                   max_speed=float(ds.max_speed.max()),
+                   max_density_dev=float(max(ds.max_density.max() / ds.attrs["rho0"] - 1,
+                                             1 - ds.min_density.min() / ds.attrs["rho0"])))
+        if case.scene == "wedge2d":
+            row["force_l2_wagner"] = accuracy.wedge_force_errors(ds)["wagner"]
+            row["P2_peak_raw"] = accuracy.wedge_peak_errors(ds, ratio=2.0,
+                                                           cfc=None)["P2"]["peak_raw"]
+    row["wall_s"] = time.perf_counter() - start
+    return row
+
+
+def stability_table(cases, *, threads: int, echo=None) -> pd.DataFrame:
+    """:func:`stress_row` of every case, in order (``echo`` as in cost_vs_error_table)."""
+    rows = []
+    for k, case in enumerate(cases):
+        rows.append(stress_row(case, threads=threads))
+        if echo is not None:
+            r = rows[-1]
+            echo(f"[{k + 1}/{len(cases)}] {r['case']}: {r['status']} {r['criterion']} "
+                 f"(step {r['step']}, t = {r['time_s']:.4g} s, {r['wall_s']:.1f} s)")
+    return pd.DataFrame(rows)
+
+
+def stability_summary(table: pd.DataFrame) -> pd.DataFrame:
+    """Runs per correction × status × criterion."""
+    return (table.fillna({"criterion": ""}).groupby(["correction", "status", "criterion"])
+            .size().rename("runs").reset_index())
+
+
+def write_cost_vs_error(spacings, corrections, hydrostatic_spacings, *, threads: int,
+                        table_out, plot_out, hydrostatic_out) -> None:
+    """Run the wedge and still-tank ladders; write their CSV tables and the wedge's
+    log–log plot (atomically)."""
+    from .report import plot_cost_vs_error
+    table = cost_vs_error_table(spacings, corrections, threads=threads, echo=print)
+    still = hydrostatic_table(hydrostatic_spacings, corrections, threads=threads, echo=print)
+    with atomic_output(table_out) as tmp:
+        table.to_csv(tmp, index=False)
+    with atomic_output(hydrostatic_out) as tmp:
+        still.to_csv(tmp, index=False)
+    plot_cost_vs_error(table, plot_out)
+
+
+def write_stability(corrections, *, threads: int, table_out, plot_out) -> None:
+    """Run the stress map and write its CSV table and map plot (atomically).
+
+    Raises RuntimeError (after writing nothing) if a finished run holds NaN outside
+    dry gauge intervals: the engine's detection would have missed a failure.
+    """
+    from .report import plot_stability_map
+    table = stability_table(stress_cases(corrections), threads=threads, echo=print)
+    missed = table[table.status == "nan_in_output"]
+    if len(missed):
+        raise RuntimeError(f"runs finished with NaN in their output: {list(missed.case)}")
+    with atomic_output(table_out) as tmp:
+        table.to_csv(tmp, index=False)
+    plot_stability_map(table, plot_out)
+
+
+__all__ = ["CORRECTIONS", "StressCase", "convergence_order", "cost_vs_error_row",
+           "cost_vs_error_table", "hydrostatic_row", "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "stability_summary",
+           "stability_table", "stress_cases", "stress_row", "stress_settings",
+           "write_cost_vs_error", "write_stability"]

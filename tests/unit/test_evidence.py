@@ -1,0 +1,80 @@
+"""The evidence helpers: stress cases, their classification, and the ladder statistics."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from sphstudy import evidence
+from sphstudy.config import make_run_config
+from sphstudy.scenes import build_scene
+from sphstudy.solver import sound_speed
+
+
+def test_the_stress_map_has_at_least_60_runs_and_every_correction():
+    cases = evidence.stress_cases()
+    assert len(cases) >= 60 and len({c.case_id for c in cases}) == len(cases)
+    for corr in evidence.CORRECTIONS:
+        mine = [c for c in cases if c.correction == corr]
+        assert {c.sweep for c in mine} == {"c0_factor", "alpha", "speed", "resolution"}
+        cfl = {c.cfl for c in mine}
+        c0f = {c.c0_factor for c in mine}
+        assert min(cfl) <= 0.1 and max(cfl) >= 1.5 and min(c0f) <= 3 and max(c0f) >= 40
+        wedge_v = {c.speed for c in mine if c.scene == "wedge2d"}
+        plate_v = {c.speed for c in mine if c.scene == "flat_plate2d"}
+        assert min(wedge_v) <= 1 and max(wedge_v) >= 30
+        assert min(plate_v) <= 5 and max(plate_v) >= 60
+
+
+def test_stress_settings_sample_no_faster_than_the_acoustic_step_and_keep_the_sink_ratio():
+    cases = evidence.stress_cases(["none"])
+    for case in (max(cases, key=lambda c: c.cfl / c.c0_factor),
+                 [c for c in cases if c.scene == "flat_plate2d"][-1]):
+        s = evidence.stress_settings(case)
+        cfg = make_run_config(case.scene, dict(s))
+        scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
+        dt = cfg.solver.cfl * cfg.solver.h_factor * scene.spacing / sound_speed(cfg.solver,
+                                                                              scene.u_max)
+        assert 1.0 / s["sample_rate"] >= dt * (1 - 1e-12)
+    plate = evidence.stress_settings([c for c in cases if c.scene == "flat_plate2d"][-1])
+    assert math.isclose(plate["vz"] / plate["vx"], 1.77 / 13.35)
+    assert math.isclose(math.hypot(plate["vx"], plate["vz"]), 60.0)
+
+
+def test_nan_is_allowed_only_in_a_dry_gauge():
+    t = np.arange(4.0)
+    p = np.array([[[np.nan, 1.0, 2.0, 3.0]]])
+    ks = np.array([[[0.01, 0.5, 0.9, 1.0]]])
+    ds = xr.Dataset({"p_gauge": (("ratio", "gauge", "time"), p),
+                     "kernel_sum": (("ratio", "gauge", "time"), ks),
+                     "max_speed": ("time", np.ones(4))}, coords={"time": t})
+    assert evidence.nan_outside_dry(ds, dry_sum=0.1) == []
+    wet_nan = ds.copy(deep=True)
+    wet_nan.p_gauge.values[0, 0, 2] = np.nan          # kernel sum 0.9: wet, NaN is a defect
+    assert evidence.nan_outside_dry(wet_nan, dry_sum=0.1) == ["p_gauge"]
+    bad_diag = ds.copy(deep=True)
+    bad_diag.max_speed.values[1] = np.nan
+    assert evidence.nan_outside_dry(bad_diag, dry_sum=0.1) == ["max_speed"]
+
+
+def test_a_stress_run_is_classified_by_the_engine():
+    cases = {c.case_id: c for c in evidence.stress_cases(["none"])}
+    unstable = evidence.stress_row(
+        cases["wedge2d_none_c0_factor_cfl1.5_c0f40_a0.1_v3_r0.02"], threads=1)
+    # CFL 1.5 is far beyond the acoustic limit: the engine stops it within the first
+    # milliseconds and says why (measured: kinetic-energy blow-up at step 23)
+    assert unstable["status"] == "unstable" and unstable["criterion"]
+    assert unstable["step"] > 0 and unstable["particles"]
+    stable = evidence.stress_row(cases["wedge2d_none_c0_factor_cfl0.6_c0f3_a0.1_v3_r0.02"],
+                                 threads=1)
+    assert stable["status"] == "stable" and stable["criterion"] == ""
+    assert stable["max_speed"] < 30.0                 # jet ≈ 2 × the 26.7 m/s root speed
+
+
+def test_convergence_order_and_monotone_decrease():
+    h = np.array([4.0, 2.0, 1.0, 0.5])
+    table = pd.DataFrame({"h_m": np.tile(h, 2), "correction": ["a"] * 4 + ["b"] * 4,
+                          "e": np.r_[0.1 * h ** 2, [0.3, 0.1, 0.2, 0.05]]})
+    assert math.isclose(evidence.convergence_order(table, "e")["a"], 2.0)
+    assert evidence.monotone_over_last(table, "e") == {"a": True, "b": False}
