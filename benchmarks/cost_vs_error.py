@@ -22,10 +22,24 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import pandas as pd
+
 from sphstudy import evidence
 from sphstudy.report import plot_cost_vs_error
 
 RESULTS = Path(__file__).parent / "results"
+
+
+def _merged(new: pd.DataFrame, path: Path, append: bool) -> pd.DataFrame:
+    """``new`` alone, or with ``append`` the rows of ``path`` it does not replace."""
+    if not (append and path.exists()):
+        return new
+    old = pd.read_csv(path)
+    key = ["spacing_m", "correction"]
+    keep = ~old.set_index(key).index.isin(new.set_index(key).index)
+    both = pd.concat([old[keep], new], ignore_index=True)
+    return both.sort_values(["spacing_m", "correction"], ascending=[False, True],
+                            ignore_index=True)
 
 
 def main() -> None:
@@ -34,6 +48,9 @@ def main() -> None:
     ap.add_argument("--corrections", default=",".join(evidence.CORRECTIONS))
     ap.add_argument("--hydrostatic-spacings", default="0.05,0.025,0.0167,0.0125")
     ap.add_argument("--parts", default="wedge,hydrostatic")
+    ap.add_argument("--append", action="store_true",
+                    help="add the rungs to the existing tables (same spacing and correction "
+                         "replaced) instead of starting new ones")
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args()
     RESULTS.mkdir(exist_ok=True)
@@ -42,6 +59,7 @@ def main() -> None:
             [float(s) for s in args.hydrostatic_spacings.split(",")],
             args.corrections.split(","), threads=args.threads,
             echo=lambda s: print(s, flush=True))
+        still = _merged(still, RESULTS / "hydrostatic_ladder.csv", args.append)
         still.to_csv(RESULTS / "hydrostatic_ladder.csv", index=False)
         print(f"wrote {RESULTS / 'hydrostatic_ladder.csv'}")
     if "wedge" not in args.parts:
@@ -49,6 +67,7 @@ def main() -> None:
     table = evidence.cost_vs_error_table([float(s) for s in args.spacings.split(",")],
                                          args.corrections.split(","), threads=args.threads,
                                          echo=lambda s: print(s, flush=True))
+    table = _merged(table, RESULTS / "cost_vs_error.csv", args.append)
     table.to_csv(RESULTS / "cost_vs_error.csv", index=False)
     plot_cost_vs_error(table, RESULTS / "cost_vs_error.png")
     for column in ("force_l2_wagner", "force_band", "P2_peak_raw"):

@@ -132,8 +132,11 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     2D still tank of about the same particle count (also per pair interaction)."""
     import dataclasses
     spacing = base.scene.spacing
-    sims = {"bare": base, "body": with_body_and_gauges(base, gauges=False),
-            "body_gauges": with_body_and_gauges(base)}
+    # every variant starts fresh from the same initial state and is advanced alike, so
+    # that particle order and flow state do not differ between them
+    bare = Simulation(base.scene, base.cfg)
+    sims = {"bare": bare, "body": with_body_and_gauges(bare, gauges=False),
+            "body_gauges": with_body_and_gauges(bare)}
     for corr in ("shepard", "rusanov", "delta"):
         sims[corr] = Simulation(base.scene, dataclasses.replace(base.cfg, correction=corr))
     sims["hydrostatic_2d"] = hydrostatic(2, 0.005)

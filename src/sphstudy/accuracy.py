@@ -86,11 +86,15 @@ def wedge_force_errors(ds: xr.Dataset) -> dict:
     return out
 
 
-def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None) -> float:
-    """Largest relative error of a ``hydrostatic`` run's centre-line gauges at its last sample.
+def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None,
+                            since: float | None = None) -> float:
+    """Largest relative error of a ``hydrostatic`` run's centre-line gauges.
 
     Gauges P025/P050/P075 sit 0.25/0.5/0.75 H below the surface; the reference
-    is ρ0 g depth.  ``ratio`` picks one Π (default: the largest error over all).
+    is ρ0 g depth.  The reading is the last sample, or with ``since`` (s) the mean
+    of the samples from that time on: the still tank keeps weakly damped acoustic
+    modes (period about 4H/c0), which a single sample catches at an arbitrary
+    phase.  ``ratio`` picks one Π (default: the largest error over all).
     """
     p = _scene_params(ds)
     depth = float(p["depth"])
@@ -99,7 +103,9 @@ def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None) -> fl
     worst = 0.0
     for name, frac in (("P025", 0.25), ("P050", 0.5), ("P075", 0.75)):
         ref = float(theory.hydrostatic_pressure(frac * depth, rho0=rho0, g=g))
-        values = ds.p_gauge.sel(gauge=name).isel(time=-1)
+        series = ds.p_gauge.sel(gauge=name)
+        values = (series.isel(time=-1) if since is None
+                  else series.sel(time=slice(since, None)).mean("time"))
         if ratio is not None:
             values = values.sel(ratio=ratio)
         worst = max(worst, float(np.max(np.abs(values.values / ref - 1.0))))

@@ -8,8 +8,9 @@ plain numbers (SI units, errors relative, 1).
 from __future__ import annotations
 
 import math
+import resource
+import sys
 import time
-import tracemalloc
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -29,23 +30,28 @@ CORRECTIONS = ("none", "shepard", "rusanov", "delta")
 # ---------------------------------------------------------------- cost vs error
 
 
+def peak_rss_mb() -> float:
+    """Peak resident memory of this process so far, MB (getrusage; bytes on macOS)."""
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / 2**20 if sys.platform == "darwin" else peak / 2**10
+
+
 def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
                       end_time: float = 0.02) -> dict:
     """One rung of the wedge ladder: errors (sphstudy.accuracy) and costs as a table row.
 
     The 10° wedge at 3 m/s (wedge2d defaults, half model) runs to ``end_time`` (s; P3
     at 0.45 m is wetted at 16.6 ms).  Costs: solver wall time (s), fluid particle-steps
-    per second, peak memory traced by Python's allocator (MB; numpy arrays included).
+    per second, and the process's peak resident memory so far (MB; run the finest rung
+    last, or alone, to read its own).  Python's tracemalloc is not used: it slowed the run
+    loop 1.7 × (measured at 8 mm).
     """
-    tracemalloc.start()
     ds = run("wedge2d", spacing=spacing, correction=correction, end_time=end_time,
              ratios="1,2,4", threads=threads, progress=False)
-    peak_mem = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
     row = {"spacing_m": spacing, "h_m": float(ds.attrs["h"]), "correction": correction,
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads,
-           "peak_traced_MB": peak_mem / 2**20}
+           "peak_rss_MB": peak_rss_mb()}
     row["particle_steps_per_s"] = row["n_fluid"] * row["steps"] / row["wall_s"]
     force = accuracy.wedge_force_errors(ds)
     row["force_l2_wagner"], row["force_band"] = force["wagner"], force["band"]
@@ -76,18 +82,25 @@ def cost_vs_error_table(spacings, corrections=CORRECTIONS, *, threads: int,
 
 
 def hydrostatic_row(spacing: float, correction: str, *, threads: int,
-                    settle: float = 20.0) -> dict:
-    """One rung of the still-tank ladder: the centre-line gauges' largest relative
-    error against ρ0 g depth (sphstudy.accuracy.hydrostatic_gauge_error) per Π after
-    ``settle`` × √(H/g) of simulated time (H = 1 m, 2D), and the solver wall time (s)."""
-    end = settle * math.sqrt(1.0 / 9.81)
+                    settle: float = 20.0, window: float = 5.0) -> dict:
+    """One rung of the still-tank ladder (H = 1 m, 2D): after ``settle`` × √(H/g) of
+    simulated time, the centre-line gauges' largest relative error against ρ0 g depth
+    per Π (sphstudy.accuracy.hydrostatic_gauge_error), for the last sample and for the
+    mean over the last ``window`` × √(H/g) (the settled reading, without the phase of
+    the residual acoustic modes); and the solver wall time (s)."""
+    scale = math.sqrt(1.0 / 9.81)
+    end, since = settle * scale, (settle - window) * scale
     ds = run("hydrostatic", spacing=spacing, correction=correction, end_time=end,
-             sample_rate=10.0 / end, ratios="1,2,4", threads=threads, progress=False)
+             sample_rate=100.0 / (end - since), ratios="1,2,4", threads=threads,
+             progress=False)
     row = {"spacing_m": spacing, "particles_over_H": round(1.0 / spacing),
            "correction": correction, "n_fluid": int(ds.attrs["n_fluid"]),
            "steps": int(ds.attrs["steps"]), "wall_s": float(ds.attrs["wall_time_s"])}
     for ratio in (1.0, 2.0, 4.0):
-        row[f"gauge_error_pi{ratio:g}"] = accuracy.hydrostatic_gauge_error(ds, ratio=ratio)
+        row[f"gauge_error_pi{ratio:g}"] = accuracy.hydrostatic_gauge_error(ds, ratio=ratio,
+                                                                           since=since)
+        row[f"last_sample_error_pi{ratio:g}"] = accuracy.hydrostatic_gauge_error(ds,
+                                                                                 ratio=ratio)
     return row
 
 

@@ -133,17 +133,19 @@ def plot_pressure_fields(run_files: list[str | Path], *, time: float, out: str |
 
 def plot_cost_vs_error(table: pd.DataFrame, out: str | Path) -> Path:
     """Log–log error against solver wall time of the wedge ladder, a line per correction:
-    the vertical force's L2 error (Wagner) and the |P2 peak error| (Π = 2, raw)."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for corr, grp in table.groupby("correction"):
-        grp = grp.sort_values("wall_s")
-        axes[0].loglog(grp.wall_s, grp.force_l2_wagner, marker="o", label=corr)
-        axes[1].loglog(grp.wall_s, np.abs(grp.P2_peak_raw), marker="o", label=corr)
-    axes[0].set(xlabel="solver wall time (s)", ylabel="force L2 error vs Wagner",
-                title="vertical force, wetting phase")
-    axes[1].set(xlabel="solver wall time (s)", ylabel="|P2 peak error| vs Zhao–Faltinsen",
-                title="P2, Π = 2, raw")
-    for ax in axes:
+    the vertical force's L2 error against Wagner and its distance to the [modified
+    Logvinovich, Wagner] band over the wetting phase, and the |P2 peak error| (Π = 2, raw)."""
+    from matplotlib.ticker import NullFormatter
+    panels = (("force_l2_wagner", "force L2 error vs Wagner", "vertical force, wetting phase"),
+              ("force_band", "distance to [MLM, Wagner] band", "vertical force, wetting phase"),
+              ("P2_peak_raw", "|P2 peak error| vs Zhao–Faltinsen", "P2, Π = 2, raw"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(15, 4), constrained_layout=True)
+    for ax, (col, ylabel, title) in zip(axes, panels):
+        for corr, grp in table.groupby("correction"):
+            grp = grp.sort_values("wall_s")
+            ax.loglog(grp.wall_s, np.abs(grp[col]), marker="o", label=corr)
+        ax.set(xlabel="solver wall time (s)", ylabel=ylabel, title=title)
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     return _save(fig, out)

@@ -61,3 +61,16 @@ def test_hydrostatic_gauge_error():
     assert base < 0.05
     ds["p_gauge"][:] = ds["p_gauge"] * 1.1
     assert accuracy.hydrostatic_gauge_error(ds, ratio=1.0) > 0.1 - base - 1e-9
+
+
+def test_hydrostatic_gauge_error_of_the_settled_mean():
+    # an oscillation about the right value: a single sample sees its phase, the mean
+    # over whole periods does not
+    ds = sphstudy.run("hydrostatic", spacing=0.05, end_time=0.2, sample_rate=100.0,
+                      progress=False)
+    t = ds.time.values
+    wave = 1.0 + 0.05 * np.cos(2 * np.pi * t / 0.04)    # samples 0.01-0.2 s: five periods
+    for name, frac in (("P025", 0.25), ("P050", 0.5), ("P075", 0.75)):
+        ds["p_gauge"].loc[dict(gauge=name)] = 9.81 * 1000.0 * frac * wave
+    assert accuracy.hydrostatic_gauge_error(ds) == pytest.approx(0.05, rel=1e-6)
+    assert accuracy.hydrostatic_gauge_error(ds, since=0.01) < 1e-12
