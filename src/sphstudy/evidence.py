@@ -23,7 +23,7 @@ from .diagnostics import SimulationDiverged
 from .output import atomic_output
 from .run import run
 from .scenes import build_scene
-from .solver import sound_speed
+from .solver import acoustic_time_step
 
 CORRECTIONS = ("none", "shepard", "rusanov", "delta")
 
@@ -219,9 +219,8 @@ def stress_settings(case: StressCase) -> dict:
         s.update(b_over_s=case.resolution, vx=vx, vz=vx * PLATE_SINK_RATIO, ratios="2")
     cfg = make_run_config(case.scene, dict(s))
     scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
-    dt_acoustic = cfg.solver.cfl * cfg.solver.h_factor * scene.spacing / sound_speed(
-        cfg.solver, scene.u_max)
-    s["sample_rate"] = min(STRESS_SAMPLES / scene.end_time, 1.0 / dt_acoustic)
+    s["sample_rate"] = min(STRESS_SAMPLES / scene.end_time,
+                           1.0 / acoustic_time_step(cfg.solver, scene))
     return s
 
 

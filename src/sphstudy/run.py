@@ -14,7 +14,7 @@ from .checkpoint import load_checkpoint, restore_simulation, save_checkpoint
 from .config import ConfigError, RunConfig, make_run_config
 from .diagnostics import sample_diagnostics
 from .scenes import build_scene
-from .solver import Simulation, set_threads, sound_speed
+from .solver import Simulation, acoustic_time_step, set_threads
 
 DIAGNOSTICS = {
     "kinetic_energy": ("J (J/m in 2D)", "kinetic energy of the fluid"),
@@ -110,7 +110,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
     scene = build_scene(config.scene, config.params, h_over_dx=cfg.h_factor)
     end_time = cfg.end_time if cfg.end_time is not None else scene.end_time
     rate = cfg.sample_rate if cfg.sample_rate is not None else scene.sample_rate
-    check_sample_rate(rate, cfg.cfl * cfg.h_factor * scene.spacing / sound_speed(cfg, scene.u_max))
+    check_sample_rate(rate, acoustic_time_step(cfg, scene))
     times = sample_times(end_time, rate)
     end_time = float(times[-1])
     snaps = snapshot_times(end_time, cfg.snapshot_interval)

@@ -43,6 +43,11 @@ def sound_speed(cfg: SolverConfig, u_max: float) -> float:
     return cfg.c0 if cfg.c0 is not None else cfg.c0_factor * u_max
 
 
+def acoustic_time_step(cfg: SolverConfig, scene: SceneDescription) -> float:
+    """Acoustic time step CFL · h / c0 (s) of ``scene`` under ``cfg``."""
+    return cfg.cfl * cfg.h_factor * scene.spacing / sound_speed(cfg, scene.u_max)
+
+
 def inverse_tait(p, *, rho0: float, B: float, gamma: float):
     """Density (kg/m³) at pressure p (Pa, relative to p0): ρ0 (1 + p/B)^(1/γ), base floored at 1e-3."""
     return rho0 * np.maximum(1.0 + p / B, 1e-3) ** (1.0 / gamma)
@@ -53,7 +58,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
     kinds = {b.motion.kind for b in scene.bodies}
     h = cfg.h_factor * scene.spacing
     c0 = sound_speed(cfg, scene.u_max)
-    dt_acoustic = cfg.cfl * h / c0
+    dt_acoustic = acoustic_time_step(cfg, scene)
     B = c0 * c0 * cfg.rho0 / cfg.gamma
     return Params(
         h=h, alpha_d=wendland_c2_alpha(h, scene.dimension), rho0=cfg.rho0, c0=c0,
@@ -271,4 +276,5 @@ def set_threads(threads: int | None) -> int:
     return numba.get_num_threads()
 
 
-__all__ = ["Simulation", "SimulationDiverged", "make_params", "set_threads", "sound_speed"]
+__all__ = ["Simulation", "SimulationDiverged", "acoustic_time_step", "make_params", "set_threads",
+           "sound_speed"]

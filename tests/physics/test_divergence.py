@@ -100,3 +100,24 @@ def test_the_resting_tank_trips_no_criterion():
     sim.advance_to(0.01)
     # Σ V W of the first layer at a flat floor is 0.25 (h = 1.5 Δx), far below the 0.8 limit
     assert 0.2 < sim.fluid.wall_sum.max() < 0.35
+
+
+def test_work_of_the_moving_body_matches_its_load_times_velocity():
+    # the energy check integrates Σ m a_ib · v_b of the wall pairs every step; the body load
+    # is the exact reaction of those pair forces, so ∫ −F · V dt over the samples must agree
+    # up to the time quadrature (trapezoid at 50 µs against per-step sums: measured 0.16 %)
+    from sphstudy.config import make_run_config
+    from sphstudy.scenes import build_scene
+    cfg = make_run_config("wedge2d", {"spacing": 0.02, "correction": "rusanov",
+                                      "progress": False})
+    sim = Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+                     cfg.solver)
+    times = np.linspace(0.0, 0.012, 241)
+    power = [0.0]
+    for t in times[1:]:
+        sim.advance_to(t)
+        power.append(float(-sim.bodies.force[0] @ sim.bodies.vel[0]))
+    power = np.array(power)
+    work = float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(times)))
+    assert work > 100.0                                  # the wedge is well into the water
+    assert sim.bodies.work_in[0] == pytest.approx(work, rel=0.01)

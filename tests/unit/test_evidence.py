@@ -9,7 +9,7 @@ import xarray as xr
 from sphstudy import evidence
 from sphstudy.config import make_run_config
 from sphstudy.scenes import build_scene
-from sphstudy.solver import sound_speed
+from sphstudy.solver import acoustic_time_step
 
 
 def test_the_stress_map_has_at_least_60_runs_and_every_correction():
@@ -34,8 +34,7 @@ def test_stress_settings_sample_no_faster_than_the_acoustic_step_and_keep_the_si
         s = evidence.stress_settings(case)
         cfg = make_run_config(case.scene, dict(s))
         scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
-        dt = cfg.solver.cfl * cfg.solver.h_factor * scene.spacing / sound_speed(cfg.solver,
-                                                                              scene.u_max)
+        dt = acoustic_time_step(cfg.solver, scene)
         assert 1.0 / s["sample_rate"] >= dt * (1 - 1e-12)
     plate = evidence.stress_settings([c for c in cases if c.scene == "flat_plate2d"][-1])
     assert math.isclose(plate["vz"] / plate["vx"], 1.77 / 13.35)

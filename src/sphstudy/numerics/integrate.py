@@ -128,7 +128,6 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wa
     ep = 0.0
     ee = 0.0
     pw = 0.0
-    dim = pos.shape[1]
     for i in prange(pos.shape[0]):
         bad, band, out, inside, fast, v2 = _correct_particle(i, pos, vel, vel_half, acc,
                                                              rho_arr, rho_half, drho, mass,
@@ -139,28 +138,38 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wa
         n_in += inside
         n_fast += fast
         if bad == 0 and mass[i] > 0.0:
-            ek += 0.5 * mass[i] * v2
-            ep += mass[i] * prm.g * pos[i, dim - 1]
-            ee += mass[i] * tait_internal_energy(rho_arr[i], prm)
+            k, p, e = _particle_energies(i, pos, v2, rho_arr, mass, prm)
+            ek += k
+            ep += p
+            ee += e
             pw += mass[i] * wall_power[i]
     return n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _particle_energies(i, pos, v2, rho, mass, prm):
+    """(½ m v², m g z, m e(ρ)) of particle i (J, J/m in 2D); v2 = |v|² (m²/s²)."""
+    m = mass[i]
+    return (0.5 * m * v2, m * prm.g * pos[i, pos.shape[1] - 1],
+            m * tait_internal_energy(rho[i], prm))
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def fluid_energies(pos, vel, rho, mass, prm):
-    """(kinetic Σ ½ m v², potential Σ m g z, elastic Σ m e(ρ)) of the fluid, J (J/m in 2D)."""
-    dim = pos.shape[1]
+    """(kinetic Σ ½ m v², potential Σ m g z, elastic Σ m e(ρ)) of the fluid, J (J/m in 2D);
+    retired spray (mass 0) counts nothing."""
     ek = 0.0
     ep = 0.0
     ee = 0.0
     for i in prange(pos.shape[0]):
-        v2 = 0.0
-        for d in range(dim):
-            v2 += vel[i, d] * vel[i, d]
-        ek += 0.5 * mass[i] * v2
-        ep += mass[i] * prm.g * pos[i, dim - 1]
         if mass[i] > 0.0:
-            ee += mass[i] * tait_internal_energy(rho[i], prm)
+            v2 = 0.0
+            for d in range(pos.shape[1]):
+                v2 += vel[i, d] * vel[i, d]
+            k, p, e = _particle_energies(i, pos, v2, rho, mass, prm)
+            ek += k
+            ep += p
+            ee += e
     return ek, ep, ee
 
 
