@@ -15,6 +15,7 @@ from scipy.optimize import minimize_scalar
 
 from . import theory
 from .filters import cfc_filter, sample_rate_of
+from .geometry import lattice_count
 
 
 def _scene_params(ds: xr.Dataset) -> dict:
@@ -58,6 +59,59 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
             entry["peak_cfc"] = float(np.nanmax(filtered)) / ref - 1.0
             entry["arrival_cfc"] = float(t[np.nanargmax(filtered)]) / t_ref - 1.0
     return out
+
+
+def wedge_peak_positions(ds: xr.Dataset, *, band: float = 2.0) -> xr.Dataset:
+    """Where the pressure peak runs along the face of a ``wedge2d`` run, against Wagner.
+
+    At every particle snapshot, the fluid particles within ``band`` spacings below the
+    face (vertically) are binned by horizontal distance x from the keel in bins one
+    spacing wide; ``x_peak`` (m) is the centre of the bin of highest mean pressure,
+    ``p_peak`` (Pa) that mean.  ``c_wagner`` (m) is Wagner's wetted half-width
+    πVt/(2 tan β) (Zhao–Faltinsen's 10° peak lies at 0.99 of it) and ``lead`` (1) is
+    x_peak / c_wagner − 1: positive where the model's peak runs ahead, which makes a
+    gauge's peak arrive early by about lead × its Wagner contact time.  Snapshots
+    before c_wagner reaches 5 spacings or after it passes the chine are left out.
+    Needs particle snapshots (``snapshot_interval``).
+    """
+    p = _scene_params(ds)
+    beta, v = p["deadrise"], p["velocity"]
+    dx = float(ds.attrs["spacing"])
+    tb = math.tan(math.radians(beta))
+    x_chine = p["keel_to_chine"] * math.cos(math.radians(beta))
+    times = ds.snapshot_time.values
+    keel = ds.body_position.isel(body=0)
+    keel_x = np.interp(times, ds.time.values, keel.sel(axis="x").values)
+    keel_z = np.interp(times, ds.time.values, keel.sel(axis="z").values)
+    c_w = theory.wagner_half_width(times, beta, v)
+    keep = (c_w >= 5 * dx) & (c_w <= x_chine)
+    if not np.any(keep):
+        raise ValueError("no particle snapshot while the face is wetting: set "
+                         "'snapshot_interval' shorter than the chine-wetting time")
+    x_peak, p_peak = [], []
+    edges = np.arange(0.0, x_chine + dx, dx)
+    for k in np.flatnonzero(keep):
+        pos = ds.snapshot_position.isel(snapshot_time=k).values
+        pres = ds.snapshot_pressure.isel(snapshot_time=k).values
+        x = np.abs(pos[:, 0] - keel_x[k])
+        below = keel_z[k] + x * tb - pos[:, -1]
+        sel = (below > -0.5 * dx) & (below < band * dx) & (x < x_chine)
+        bins = np.digitize(x[sel], edges) - 1
+        total = np.bincount(bins, weights=pres[sel], minlength=edges.size)
+        count = np.bincount(bins, minlength=edges.size)
+        mean = np.where(count > 0, total / np.maximum(count, 1), -np.inf)
+        i = int(np.argmax(mean))
+        x_peak.append(edges[i] + 0.5 * dx)
+        p_peak.append(mean[i])
+    t = times[keep]
+    x_peak = np.array(x_peak)
+    coords = {"snapshot_time": t}
+    return xr.Dataset({
+        "x_peak": ("snapshot_time", x_peak, {"units": "m", "long_name": "peak position x"}),
+        "p_peak": ("snapshot_time", np.array(p_peak), {"units": "Pa"}),
+        "c_wagner": ("snapshot_time", c_w[keep], {"units": "m"}),
+        "lead": ("snapshot_time", x_peak / c_w[keep] - 1.0, {"units": "1"}),
+    }, coords=coords)
 
 
 def wedge_force_errors(ds: xr.Dataset) -> dict:
@@ -151,9 +205,13 @@ def dam_break_front(ds: xr.Dataset) -> xr.DataArray:
 
     Z = x_front / a (the furthest fluid particle from the wall behind the column,
     over the column width a) at T = t √(2 g / a), one value per particle snapshot
-    (set ``snapshot_interval``); coordinate ``T``.
+    (set ``snapshot_interval``); coordinate ``T``.  a is the width the lattice
+    filled (:func:`sphstudy.geometry.lattice_count` spacings), which differs from the
+    ``column_width`` asked for where the spacing does not divide it (the throughput
+    benchmark's 1 m column at Δx = 7 mm fills 143 spacings, 1.001 m).
     """
-    a = float(_scene_params(ds)["column_width"])
+    spacing = float(ds.attrs["spacing"])
+    a = float(lattice_count(float(_scene_params(ds)["column_width"]), spacing)) * spacing
     g = float(ds.attrs["gravity"])
     x = ds.snapshot_position.sel(axis="x")
     z = x.max("particle") / a

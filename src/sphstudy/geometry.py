@@ -10,11 +10,20 @@ from __future__ import annotations
 import numpy as np
 
 
+def lattice_count(length, spacing: float) -> np.ndarray:
+    """Number of lattice particles along ``length`` (m): round(length / Δx), at least 0."""
+    return np.maximum(np.round(np.asarray(length, dtype=float) / spacing).astype(int), 0)
+
+
 def lattice_block(lo, hi, spacing: float) -> np.ndarray:
-    """Cell-centre lattice filling the box [lo, hi] (m); returns (n, dim) positions, m."""
+    """Cell-centre lattice filling the box [lo, hi] (m); returns (n, dim) positions, m.
+
+    Each axis holds :func:`lattice_count` particles, so the filled box is
+    ``lattice_count(hi - lo) · Δx`` long, which differs from hi − lo by up to Δx/2
+    where Δx does not divide it."""
     lo = np.asarray(lo, dtype=float)
     hi = np.asarray(hi, dtype=float)
-    counts = np.maximum(np.round((hi - lo) / spacing).astype(int), 0)
+    counts = lattice_count(hi - lo, spacing)
     axes = [lo[d] + (np.arange(counts[d]) + 0.5) * spacing for d in range(lo.size)]
     mesh = np.meshgrid(*axes, indexing="ij")
     return np.stack([m.ravel() for m in mesh], axis=1)

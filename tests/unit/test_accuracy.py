@@ -12,7 +12,7 @@ from sphstudy import accuracy, theory
 @pytest.fixture(scope="module")
 def wedge_run():
     return sphstudy.run("wedge2d", spacing=0.02, end_time=0.024, ratios="1,2",
-                        correction="rusanov", progress=False)
+                        correction="rusanov", snapshot_interval=0.004, progress=False)
 
 
 def test_force_errors_are_zero_on_wagner_and_measure_the_band(wedge_run):
@@ -57,6 +57,25 @@ def test_peak_errors_are_zero_on_a_pulse_of_the_reference_at_wagner_time(wedge_r
         assert abs(e["arrival"]) < 0.5 / 20000.0 / 0.0037     # half a sample at P1's 3.7 ms
         assert abs(e["arrival_cfc"]) < 0.5 / 20000.0 / 0.0037  # zero-phase filter: no delay
     assert np.isnan(accuracy.wedge_peak_errors(ds, cfc=None)["P1"]["arrival_cfc"])
+
+
+def test_peak_positions_find_a_pressure_ridge_placed_ahead_of_wagner(wedge_run):
+    # every snapshot's pressure replaced by a ridge across the face at 1.1 c_Wagner:
+    # the peak is found in the one-spacing bin that holds it (|error| <= Δx = 20 mm)
+    ds = wedge_run.copy(deep=True)
+    t = ds.snapshot_time.values
+    c_w = theory.wagner_half_width(t, 10.0, 3.0)
+    x = np.abs(ds.snapshot_position.sel(axis="x").values)
+    ridge = 1e5 * np.exp(-(((x - 1.1 * c_w[:, None]) / 0.03) ** 2))
+    ds["snapshot_pressure"] = (ds.snapshot_pressure.dims, ridge)
+    r = accuracy.wedge_peak_positions(ds)
+    inside = r.c_wagner.values * 1.1 < 0.6 * math.cos(math.radians(10.0)) - 0.02
+    assert inside.sum() >= 3
+    err = r.x_peak.values[inside] - 1.1 * r.c_wagner.values[inside]
+    assert np.abs(err).max() <= 0.02 + 1e-12
+    assert np.allclose(r.lead.values, r.x_peak.values / r.c_wagner.values - 1.0)
+    with pytest.raises(ValueError, match="snapshot_interval"):
+        accuracy.wedge_peak_positions(ds.isel(snapshot_time=[-1]))
 
 
 def test_metrics_of_a_real_coarse_run_are_finite(wedge_run):
@@ -121,6 +140,18 @@ def test_dam_break_front_error_on_a_synthetic_front():
         assert accuracy.dam_break_front_error(ds) == pytest.approx(lead - 1.0, abs=1e-6)
     with pytest.raises(ValueError, match="snapshot_interval"):
         accuracy.dam_break_front_error(ds, window=(10.0, 11.0))
+
+
+def test_dam_break_front_uses_the_column_width_the_lattice_filled():
+    # Δx = 0.03 m does not divide a = 0.25 m: the lattice fills 8 spacings, 0.24 m, and
+    # Z = x / a and T = t √(2g/a) are taken with that width (with 0.25 m, Z(0) = 0.90)
+    ds = sphstudy.run("dam_break", spacing=0.03, end_time=0.02, snapshot_interval=0.01,
+                      progress=False)
+    a = 8 * 0.03
+    front = accuracy.dam_break_front(ds)
+    assert front["T"].values[0] == pytest.approx(0.01 * math.sqrt(2 * 9.81 / a))
+    x0 = float(ds.snapshot_position.isel(snapshot_time=0).sel(axis="x").max())
+    assert front.values[0] == pytest.approx(x0 / a)
 
 
 def test_dam_break_time_shift_recovers_a_delayed_front():
