@@ -7,6 +7,7 @@ plain numbers (SI units, errors relative, 1).
 
 from __future__ import annotations
 
+import json
 import math
 import resource
 import sys
@@ -90,7 +91,9 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     (:func:`sphstudy.accuracy.wedge_force_at`); particle count, steps and wall time (s).
     ``overrides`` go to :func:`sphstudy.run` (e.g. ``spacing``)."""
     ds = run("wedge2d", correction=correction, threads=threads, progress=False, **overrides)
+    params = json.loads(ds.attrs["config"])["params"]
     row = {"correction": correction, "spacing_m": float(ds.attrs["spacing"]),
+           "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads}
     for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
@@ -100,6 +103,35 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
         f = accuracy.wedge_force_at(ds, 0.010, cfc=cfc)
         row[f"force_10ms_{name}_N_per_m"] = f["force"]
         row[f"force_10ms_{name}_wagner"], row[f"force_10ms_{name}_mlm"] = f["wagner"], f["mlm"]
+    return row
+
+
+def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "rusanov",
+                   threads: int, window: tuple[float, float] = (0.002, 0.0065)) -> dict:
+    """How far the wedge's pressure peak runs ahead of Wagner's wetted half-width.
+
+    Runs ``wedge2d`` (10°, 3 m/s) at ``spacing`` (m) and h = ``h_factor`` Δx to the end
+    of ``window`` (s) with particle snapshots every 0.5 ms and takes, over the
+    snapshots in ``window``, the median of x_peak − c_Wagner
+    (:func:`sphstudy.accuracy.wedge_peak_positions`): ``offset_m``, also in spacings
+    and in smoothing lengths.  A peak that leads by d reaches a gauge at horizontal x
+    when Wagner's c is at x − d, so its arrival error is about −d / x:
+    ``arrival_P1`` … for the scene's gauges (0.15, 0.30, 0.45 m along the face).
+    """
+    ds = run("wedge2d", spacing=spacing, h_factor=h_factor, correction=correction,
+             end_time=window[1], snapshot_interval=0.0005, threads=threads, progress=False)
+    r = accuracy.wedge_peak_positions(ds)
+    t = r.snapshot_time.values
+    m = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
+    offset = float(np.median((r.x_peak - r.c_wagner).values[m]))
+    h = float(ds.attrs["h"])
+    row = {"spacing_m": spacing, "h_m": h, "h_over_dx": h / spacing, "correction": correction,
+           "n_fluid": int(ds.attrs["n_fluid"]), "wall_s": float(ds.attrs["wall_time_s"]),
+           "snapshots": int(m.sum()), "offset_m": offset, "offset_dx": offset / spacing,
+           "offset_h": offset / h}
+    gauges = json.loads(ds.attrs["config"])["params"]["gauges"]
+    for k, s in enumerate(gauges, start=1):
+        row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(10.0)))
     return row
 
 

@@ -90,3 +90,14 @@ def test_dam_break_rung_reports_the_front_error_window():
     # the fitted delay leaves no larger error than the fixed gate delay, and it is a delay
     assert abs(row["front_error_max_fit"]) <= abs(row["front_error_max_gate"]) + 0.01
     assert 0.0 < row["time_shift_fit"] < 0.75
+
+
+def test_wedge_root_row_converts_the_lead_into_arrival_errors():
+    # a 20 mm run over 4–8 ms (c_Wagner 107–214 mm, at least 5 spacings): the lead is a
+    # few smoothing lengths (measured 1.3 h here), and a lead d makes the peak reach the
+    # gauge at horizontal x about d / x early
+    r = evidence.wedge_root_row(0.02, threads=1, window=(0.004, 0.008))
+    assert r["snapshots"] == 9 and r["h_over_dx"] == 1.5
+    assert 0.0 < r["offset_h"] < 6.0
+    for k, s in enumerate((0.15, 0.30, 0.45), start=1):
+        assert math.isclose(r[f"arrival_P{k}"], -r["offset_m"] / (s * math.cos(math.radians(10))))
