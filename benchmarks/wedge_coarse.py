@@ -6,7 +6,7 @@ CFC 1000, and the vertical force at 10 ms against Wagner (67.32 kN/m) and the mo
 Logvinovich force (0.839 × Wagner), raw and CFC 1000 (sphstudy.evidence.wedge_scene_check).
 
 Usage: python benchmarks/wedge_coarse.py [--corrections delta,rusanov] [--threads 2]
-       [--spacing M] [--tank-half-width K] [--tank-depth K]
+       [--spacing M] [--tank-half-width K] [--tank-depth K] [--end-time S]
 → benchmarks/results/wedge_coarse.json: one row per correction, spacing and tank; a rerun
   replaces its own rows and keeps the others.  The options change the scene from its
   defaults (4 mm, tank 3 × 2 wetted half-widths), e.g. 2 mm in a 1.5 × 1.0 tank: about as
@@ -32,10 +32,12 @@ def main() -> None:
     ap.add_argument("--spacing", type=float, default=None)
     ap.add_argument("--tank-half-width", type=float, default=None)
     ap.add_argument("--tank-depth", type=float, default=None)
+    ap.add_argument("--end-time", type=float, default=None)
     args = ap.parse_args()
     overrides = {k: v for k, v in (("spacing", args.spacing),
                                    ("tank_half_width", args.tank_half_width),
-                                   ("tank_depth", args.tank_depth)) if v is not None}
+                                   ("tank_depth", args.tank_depth),
+                                   ("end_time", args.end_time)) if v is not None}
     out = RESULTS / "wedge_coarse.json"
     rows = json.loads(out.read_text()) if out.exists() else []
     for corr in args.corrections.split(","):
@@ -56,7 +58,8 @@ def main() -> None:
 
 
 def _key(row: dict) -> tuple:
-    return (row["correction"], row["spacing_m"], row["tank_half_width"], row["tank_depth"])
+    return (row["correction"], row["spacing_m"], row["tank_half_width"], row["tank_depth"],
+            row["end_time_s"])
 
 
 if __name__ == "__main__":

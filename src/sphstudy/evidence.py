@@ -94,6 +94,7 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     params = json.loads(ds.attrs["config"])["params"]
     row = {"correction": correction, "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
+           "end_time_s": round(float(ds.time.values[-1]), 9),
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads}
     for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
