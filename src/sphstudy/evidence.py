@@ -130,9 +130,9 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
            "n_fluid": int(ds.attrs["n_fluid"]), "wall_s": float(ds.attrs["wall_time_s"]),
            "snapshots": int(m.sum()), "offset_m": offset, "offset_dx": offset / spacing,
            "offset_h": offset / h}
-    gauges = json.loads(ds.attrs["config"])["params"]["gauges"]
-    for k, s in enumerate(gauges, start=1):
-        row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(10.0)))
+    params = json.loads(ds.attrs["config"])["params"]
+    for k, s in enumerate(params["gauges"], start=1):
+        row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(params["deadrise"])))
     return row
 
 
