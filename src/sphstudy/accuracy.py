@@ -18,7 +18,8 @@ from .filters import cfc_filter, sample_rate_of
 from .geometry import lattice_count
 
 
-def _scene_params(ds: xr.Dataset) -> dict:
+def scene_params(ds: xr.Dataset) -> dict:
+    """The scene parameters a run dataset was made with (its ``config`` attribute)."""
     return json.loads(ds.attrs["config"])["params"]
 
 
@@ -35,7 +36,7 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
     skips the filter (the *_cfc entries NaN), for runs sampled below the 10 kHz
     that CFC 1000 needs.
     """
-    p = _scene_params(ds)
+    p = scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
     rho0 = float(ds.attrs["rho0"])
     ref = (theory.zhao_faltinsen_peak_pressure(v, rho0=rho0) if beta == 10.0
@@ -74,7 +75,7 @@ def wedge_peak_positions(ds: xr.Dataset, *, band: float = 2.0) -> xr.Dataset:
     before c_wagner reaches 5 spacings or after it passes the chine are left out.
     Needs particle snapshots (``snapshot_interval``).
     """
-    p = _scene_params(ds)
+    p = scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
     dx = float(ds.attrs["spacing"])
     tb = math.tan(math.radians(beta))
@@ -123,7 +124,7 @@ def wedge_force_errors(ds: xr.Dataset) -> dict:
     10° only, else NaN), both normalised by ‖F_Wagner‖.  The half model's force
     is doubled.
     """
-    p = _scene_params(ds)
+    p = scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
     rho0 = float(ds.attrs["rho0"])
     t = ds.time.values
@@ -149,7 +150,7 @@ def wedge_force_at(ds: xr.Dataset, t: float, *, cfc: float | None = None) -> dic
     against Wagner's ρπ³V³t/(4 tan²β) and the modified Logvinovich force (0.839 ×
     Wagner at 10°), the two edges of the band the nonlinear force lies in.
     """
-    p = _scene_params(ds)
+    p = scene_params(ds)
     if p["deadrise"] != 10.0:
         raise ValueError(f"the force band is tabulated for 10° only, not {p['deadrise']}°")
     fz = ds.body_force.isel(body=0).sel(axis="z").values * (2.0 if p["symmetric"] else 1.0)
@@ -179,7 +180,7 @@ def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None,
     """
     if reference not in ("rho0", "tait"):
         raise ValueError(f"reference = {reference!r}: must be 'rho0' or 'tait'")
-    p = _scene_params(ds)
+    p = scene_params(ds)
     depth = float(p["depth"])
     g = float(ds.attrs["gravity"])
     rho0 = float(ds.attrs["rho0"])
@@ -211,7 +212,7 @@ def dam_break_front(ds: xr.Dataset) -> xr.DataArray:
     benchmark's 1 m column at Δx = 7 mm fills 143 spacings, 1.001 m).
     """
     spacing = float(ds.attrs["spacing"])
-    a = float(lattice_count(float(_scene_params(ds)["column_width"]), spacing)) * spacing
+    a = float(lattice_count(float(scene_params(ds)["column_width"]), spacing)) * spacing
     g = float(ds.attrs["gravity"])
     x = ds.snapshot_position.sel(axis="x")
     z = x.max("particle") / a

@@ -7,7 +7,6 @@ plain numbers (SI units, errors relative, 1).
 
 from __future__ import annotations
 
-import json
 import math
 import resource
 import sys
@@ -91,7 +90,7 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     (:func:`sphstudy.accuracy.wedge_force_at`); particle count, steps and wall time (s).
     ``overrides`` go to :func:`sphstudy.run` (e.g. ``spacing``)."""
     ds = run("wedge2d", correction=correction, threads=threads, progress=False, **overrides)
-    params = json.loads(ds.attrs["config"])["params"]
+    params = accuracy.scene_params(ds)
     row = {"correction": correction, "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
            "end_time_s": round(float(ds.time.values[-1]), 9),
@@ -130,7 +129,7 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
            "n_fluid": int(ds.attrs["n_fluid"]), "wall_s": float(ds.attrs["wall_time_s"]),
            "snapshots": int(m.sum()), "offset_m": offset, "offset_dx": offset / spacing,
            "offset_h": offset / h}
-    params = json.loads(ds.attrs["config"])["params"]
+    params = accuracy.scene_params(ds)
     for k, s in enumerate(params["gauges"], start=1):
         row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(params["deadrise"])))
     return row
