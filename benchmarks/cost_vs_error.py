@@ -16,7 +16,8 @@ A third runs the Martin & Moyce dam break (a = 0.25 m) and records the front err
 and the delay that fits best (accuracy.dam_break_time_shift).
 
 Usage: python benchmarks/cost_vs_error.py [--spacings 0.01,0.008,0.006,0.004]
-       [--hydrostatic-resolutions 20,40,60,80] [--dam-break-resolutions 20,40,80]
+       [--hydrostatic-resolutions 20,40,60,80] [--hydrostatic-c0-factor 10]
+       [--dam-break-resolutions 20,40,80]
        [--corrections none,shepard,rusanov,delta] [--parts wedge,hydrostatic,dam_break] [--threads 2]
 → benchmarks/results/cost_vs_error.csv, cost_vs_error.png, hydrostatic_ladder.csv,
   dam_break_ladder.csv
@@ -44,7 +45,8 @@ def _merged(new: pd.DataFrame, path: Path, append: bool,
     key = list(key)
     keep = ~old.set_index(key).index.isin(new.set_index(key).index)
     both = pd.concat([old[keep], new], ignore_index=True)
-    return both.sort_values(key, ascending=[key[0] != "spacing_m", True], ignore_index=True)
+    return both.sort_values(key, ascending=[key[0] != "spacing_m"] + [True] * (len(key) - 1),
+                            ignore_index=True)
 
 
 def _write(table: pd.DataFrame, name: str, append: bool, key=("spacing_m", "correction")) -> None:
@@ -61,6 +63,8 @@ def main() -> None:
                     help="particles over the still tank's depth H = 1 m")
     ap.add_argument("--dam-break-resolutions", default="20,40,80",
                     help="particles over the dam-break column width a = 0.25 m")
+    ap.add_argument("--hydrostatic-c0-factor", type=float, default=10.0,
+                    help="the still tank's c0 / u_max, u_max = sqrt(2 g H)")
     ap.add_argument("--parts", default="wedge,hydrostatic,dam_break")
     ap.add_argument("--append", action="store_true",
                     help="add the rungs to the existing tables (same rung and correction "
@@ -72,8 +76,9 @@ def main() -> None:
         still = evidence.hydrostatic_table(
             [int(s) for s in args.hydrostatic_resolutions.split(",")],
             args.corrections.split(","), threads=args.threads,
-            echo=lambda s: print(s, flush=True))
-        _write(still, "hydrostatic_ladder.csv", args.append)
+            echo=lambda s: print(s, flush=True), c0_factor=args.hydrostatic_c0_factor)
+        _write(still, "hydrostatic_ladder.csv", args.append,
+               key=("spacing_m", "correction", "c0_factor"))
     if "dam_break" in args.parts:
         surge = evidence.dam_break_table(
             [int(s) for s in args.dam_break_resolutions.split(",")],

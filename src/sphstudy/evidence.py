@@ -7,6 +7,7 @@ plain numbers (SI units, errors relative, 1).
 
 from __future__ import annotations
 
+import functools
 import math
 import resource
 import sys
@@ -136,21 +137,25 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
 
 
 def hydrostatic_row(particles_over_h: int, correction: str, *, threads: int,
-                    settle: float = 20.0, window: float = 5.0) -> dict:
+                    settle: float = 20.0, window: float = 5.0,
+                    c0_factor: float = 10.0) -> dict:
     """One rung of the still-tank ladder (H = 1 m, 2D, Δx = H / ``particles_over_h``):
     after ``settle`` × √(H/g) of simulated time, the centre-line gauges' largest
     relative error per Π (sphstudy.accuracy.hydrostatic_gauge_error) against ρ0 g depth
     and against the still state of the run's Tait fluid, for the last sample and for
     the mean over the last ``window`` × √(H/g) (the settled reading, without the phase
-    of the residual acoustic modes); and the solver wall time (s)."""
+    of the residual acoustic modes); and the solver wall time (s).  ``c0_factor``:
+    c0 / u_max with u_max = √(2gH) (the model fluid's compressibility adds
+    g d / (2 c0²) to its still pressure at depth d)."""
     scale = math.sqrt(1.0 / 9.81)
     end, since = settle * scale, (settle - window) * scale
     spacing = 1.0 / particles_over_h
     ds = run("hydrostatic", spacing=spacing, correction=correction, end_time=end,
              sample_rate=100.0 / (end - since), ratios="1,2,4", threads=threads,
-             progress=False)
+             c0_factor=c0_factor, progress=False)
     row = {"spacing_m": spacing, "particles_over_H": int(particles_over_h),
-           "correction": correction, "n_fluid": int(ds.attrs["n_fluid"]),
+           "correction": correction, "c0_factor": float(c0_factor),
+           "c0": float(ds.attrs["c0"]), "n_fluid": int(ds.attrs["n_fluid"]),
            "steps": int(ds.attrs["steps"]), "wall_s": float(ds.attrs["wall_time_s"])}
     for ratio in (1.0, 2.0, 4.0):
         for ref, prefix in (("rho0", "gauge_error"), ("tait", "tait_error")):
@@ -174,17 +179,18 @@ def _ladder(row, resolutions, corrections, *, threads: int, echo, describe) -> p
 
 
 def _describe_still_tank(r: dict) -> str:
-    return (f"still tank {r['particles_over_H']}/H {r['correction']:8s} {r['wall_s']:6.1f} s  "
+    return (f"still tank {r['particles_over_H']}/H {r['correction']:8s} c0 = "
+            f"{r['c0_factor']:g} u_max {r['wall_s']:6.1f} s  "
             "settled gauge error vs ρ0 g d / Tait: "
             + "  ".join(f"Π={k} {r[f'gauge_error_pi{k}']:.4f}/{r[f'tait_error_pi{k}']:.4f}"
                         for k in (1, 2, 4)))
 
 
 def hydrostatic_table(resolutions, corrections=CORRECTIONS, *, threads: int,
-                      echo=None) -> pd.DataFrame:
+                      echo=None, c0_factor: float = 10.0) -> pd.DataFrame:
     """:func:`hydrostatic_row` for every resolution (particles over H) × correction."""
-    return _ladder(hydrostatic_row, resolutions, corrections, threads=threads, echo=echo,
-                   describe=_describe_still_tank)
+    return _ladder(functools.partial(hydrostatic_row, c0_factor=c0_factor), resolutions,
+                   corrections, threads=threads, echo=echo, describe=_describe_still_tank)
 
 
 def dam_break_row(particles_over_a: int, correction: str, *, threads: int) -> dict:

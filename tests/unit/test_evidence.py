@@ -101,3 +101,11 @@ def test_wedge_root_row_converts_the_lead_into_arrival_errors():
     assert 0.0 < r["offset_h"] < 6.0
     for k, s in enumerate((0.15, 0.30, 0.45), start=1):
         assert math.isclose(r[f"arrival_P{k}"], -r["offset_m"] / (s * math.cos(math.radians(10))))
+
+
+def test_still_tank_rung_records_its_sound_speed():
+    # 10 particles over H for 2 √(H/g): well under a second; the row carries the c0 it ran
+    row = evidence.hydrostatic_row(10, "none", threads=1, settle=2.0, window=1.0,
+                                   c0_factor=20.0)
+    assert row["c0_factor"] == 20.0 and math.isclose(row["c0"], 20.0 * math.sqrt(2 * 9.81))
+    assert all(np.isfinite(row[f"tait_error_pi{k}"]) for k in (1, 2))
