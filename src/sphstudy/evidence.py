@@ -21,6 +21,7 @@ import xarray as xr
 from . import accuracy, theory
 from .config import make_run_config
 from .diagnostics import SimulationDiverged
+from .filters import sample_rate_of
 from .output import atomic_output
 from .run import run
 from .scenes import build_scene
@@ -95,6 +96,7 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     row = {"correction": correction, "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
            "end_time_s": round(float(ds.time.values[-1]), 9),
+           "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads}
     for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
@@ -105,6 +107,45 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
         row[f"force_10ms_{name}_N_per_m"] = f["force"]
         row[f"force_10ms_{name}_wagner"], row[f"force_10ms_{name}_mlm"] = f["wagner"], f["mlm"]
     return row
+
+
+def wedge_spread_table(sample_rates, *, correction: str = "rusanov", threads: int,
+                       echo=None, **overrides) -> pd.DataFrame:
+    """How much of a wedge figure is one run's luck: :func:`wedge_scene_check` once per
+    sample rate (Hz), with ``overrides`` (e.g. ``spacing``) the same for every run.
+
+    A run stops exactly on each sample time, so sample rates a few parts in 10⁴ apart
+    shorten different steps by fractions of dt and nothing else: same particles, same
+    physics, same numerics.  The runs then differ by what that perturbation grows into
+    (the impact's acoustic ringing is not damped within the run) and by where the samples
+    fall; the spread of the figures over them is what a single raw peak can be trusted to.
+    One row per run; see :func:`spread_summary`.
+    """
+    rows = []
+    for rate in sample_rates:
+        rows.append(wedge_scene_check(correction, threads=threads, sample_rate=float(rate),
+                                      **overrides))
+        if echo is not None:
+            r = rows[-1]
+            echo(f"{rate:g} Hz {r['wall_s']:6.1f} s  " + "  ".join(
+                f"{g} raw {r[f'{g}_peak_raw']:+.3f} CFC {r[f'{g}_peak_cfc']:+.3f} "
+                f"arrival {r[f'{g}_arrival']:+.3f}" for g in ("P1", "P2", "P3")))
+    return pd.DataFrame(rows)
+
+
+def spread_summary(table: pd.DataFrame, columns) -> pd.DataFrame:
+    """Per column: runs, mean, sample standard deviation, min, max and max − min (NaN
+    rows skipped), indexed by column name."""
+    stats = {}
+    for c in columns:
+        x = table[c].to_numpy(dtype=float)
+        x = x[np.isfinite(x)]
+        stats[c] = {"runs": x.size, "mean": x.mean() if x.size else math.nan,
+                    "std": x.std(ddof=1) if x.size > 1 else math.nan,
+                    "min": x.min() if x.size else math.nan,
+                    "max": x.max() if x.size else math.nan}
+        stats[c]["range"] = stats[c]["max"] - stats[c]["min"]
+    return pd.DataFrame.from_dict(stats, orient="index")
 
 
 def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "rusanov",
@@ -437,6 +478,8 @@ def write_stability(corrections, *, threads: int, table_out, plot_out) -> None:
 
 
 __all__ = ["CORRECTIONS", "StressCase", "convergence_order", "cost_vs_error_row",
-           "cost_vs_error_table", "dam_break_row", "dam_break_table", "hydrostatic_row", "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "stability_summary",
-           "stability_table", "stress_cases", "stress_row", "stress_settings",
+           "cost_vs_error_table", "dam_break_row", "dam_break_table", "hydrostatic_row",
+           "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "spread_summary",
+           "stability_summary", "stability_table", "stress_cases", "stress_row",
+           "stress_settings", "wedge_root_row", "wedge_scene_check", "wedge_spread_table",
            "write_cost_vs_error", "write_stability"]

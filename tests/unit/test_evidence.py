@@ -103,6 +103,26 @@ def test_wedge_root_row_converts_the_lead_into_arrival_errors():
         assert math.isclose(r[f"arrival_P{k}"], -r["offset_m"] / (s * math.cos(math.radians(10))))
 
 
+def test_spread_summary_counts_only_finite_runs():
+    table = pd.DataFrame({"a": [0.1, 0.3, np.nan, 0.2], "b": [1.0, 1.0, 1.0, 1.0]})
+    s = evidence.spread_summary(table, ["a", "b"])
+    assert s.loc["a", "runs"] == 3 and math.isclose(s.loc["a", "mean"], 0.2)
+    assert math.isclose(s.loc["a", "std"], 0.1) and math.isclose(s.loc["a", "range"], 0.2)
+    assert s.loc["b", "std"] == 0.0 and s.loc["b", "range"] == 0.0
+
+
+def test_wedge_spread_runs_differ_only_in_their_sample_rate():
+    # a 20 mm wedge to 8 ms (about a second a run): the rate is recorded per row, every
+    # other setting is the same, and the same rate twice gives bitwise the same figures
+    table = evidence.wedge_spread_table([20000.0, 19990.0, 20000.0], threads=1,
+                                        spacing=0.02, end_time=0.008)
+    assert list(table.sample_rate_hz) == [20000.0, 19990.0, 20000.0]
+    assert table.n_fluid.nunique() == 1 and table.spacing_m.nunique() == 1
+    same = table.drop(columns="wall_s")
+    assert same.iloc[0].equals(same.iloc[2])
+    assert np.isfinite(table.P1_peak_raw).all()
+
+
 def test_still_tank_rung_records_its_sound_speed():
     # 10 particles over H for 2 √(H/g): well under a second; the row carries the c0 it ran
     row = evidence.hydrostatic_row(10, "none", threads=1, settle=2.0, window=1.0,
