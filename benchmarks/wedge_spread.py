@@ -9,15 +9,17 @@ standard deviation and range.
 Usage: python benchmarks/wedge_spread.py [--rates 20000,19990,20010,19980,20020]
        [--correction rusanov] [--spacing 0.002] [--tank-half-width 1.5]
        [--tank-depth 1.0] [--end-time 0.02] [--threads 2]
-→ benchmarks/results/wedge_spread.csv (one row per run; replaced by each run of this
-  script).  The defaults are the quick 2 mm wedge of the README (about 5.5 min a run on
-  2 cores, 28 min in all).
+→ benchmarks/results/wedge_spread.csv (one row per run; a rerun replaces the rows of its
+  own correction, spacing and tank and keeps the others).  The defaults are the
+  quick 2 mm wedge of the README (about 5.5 min a run on 2 cores, 28 min in all).
 """
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
+
+import pandas as pd
 
 from sphstudy import evidence
 from sphstudy.output import atomic_output
@@ -26,6 +28,7 @@ RESULTS = Path(__file__).parent / "results"
 FIGURES = [f"{g}_{k}" for g in ("P1", "P2", "P3")
            for k in ("peak_raw", "peak_cfc", "arrival", "arrival_cfc")] + [
     "force_10ms_raw_wagner", "force_10ms_cfc_wagner"]
+CASE = ["correction", "spacing_m", "tank_half_width", "tank_depth"]
 
 
 def main() -> None:
@@ -45,6 +48,10 @@ def main() -> None:
         end_time=args.end_time)
     print(evidence.spread_summary(table, FIGURES).to_string(float_format="%+.3f"))
     out = RESULTS / "wedge_spread.csv"
+    if out.exists():
+        old = pd.read_csv(out)
+        mine = old[CASE].apply(tuple, axis=1).isin(set(table[CASE].apply(tuple, axis=1)))
+        table = pd.concat([old[~mine], table], ignore_index=True)
     with atomic_output(out) as tmp:
         table.to_csv(tmp, index=False)
     print(f"wrote {out}")
