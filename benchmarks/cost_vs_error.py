@@ -41,10 +41,8 @@ def _merged(new: pd.DataFrame, path: Path, append: bool,
     """``new`` alone, or with ``append`` the rows of ``path`` it does not replace."""
     if not (append and path.exists()):
         return new
-    old = pd.read_csv(path)
     key = list(key)
-    keep = ~old.set_index(key).index.isin(new.set_index(key).index)
-    both = pd.concat([old[keep], new], ignore_index=True)
+    both = evidence.replace_rows(pd.read_csv(path), new, key)
     return both.sort_values(key, ascending=[key[0] != "spacing_m"] + [True] * (len(key) - 1),
                             ignore_index=True)
 

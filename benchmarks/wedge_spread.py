@@ -49,9 +49,7 @@ def main() -> None:
     print(evidence.spread_summary(table, FIGURES).to_string(float_format="%+.3f"))
     out = RESULTS / "wedge_spread.csv"
     if out.exists():
-        old = pd.read_csv(out)
-        mine = old[CASE].apply(tuple, axis=1).isin(set(table[CASE].apply(tuple, axis=1)))
-        table = pd.concat([old[~mine], table], ignore_index=True)
+        table = evidence.replace_rows(pd.read_csv(out), table, CASE)
     with atomic_output(out) as tmp:
         table.to_csv(tmp, index=False)
     print(f"wrote {out}")

@@ -274,6 +274,14 @@ def dam_break_table(resolutions, corrections=CORRECTIONS, *, threads: int,
                    describe=_describe_dam_break)
 
 
+def replace_rows(old: pd.DataFrame, new: pd.DataFrame, key) -> pd.DataFrame:
+    """``old`` without the rows whose ``key`` columns match a row of ``new``, then ``new``
+    (a rerun of some rungs or cases replaces their records and keeps the others)."""
+    key = list(key)
+    keep = ~old.set_index(key).index.isin(new.set_index(key).index)
+    return pd.concat([old[keep], new], ignore_index=True)
+
+
 def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
     """Observed order: slope of log|error| against log h per correction (least squares)."""
     out = {}
@@ -479,7 +487,8 @@ def write_stability(corrections, *, threads: int, table_out, plot_out) -> None:
 
 __all__ = ["CORRECTIONS", "StressCase", "convergence_order", "cost_vs_error_row",
            "cost_vs_error_table", "dam_break_row", "dam_break_table", "hydrostatic_row",
-           "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "spread_summary",
+           "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "replace_rows",
+           "spread_summary",
            "stability_summary", "stability_table", "stress_cases", "stress_row",
            "stress_settings", "wedge_root_row", "wedge_scene_check", "wedge_spread_table",
            "write_cost_vs_error", "write_stability"]

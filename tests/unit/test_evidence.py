@@ -129,3 +129,11 @@ def test_still_tank_rung_records_its_sound_speed():
                                    c0_factor=20.0)
     assert row["c0_factor"] == 20.0 and math.isclose(row["c0"], 20.0 * math.sqrt(2 * 9.81))
     assert all(np.isfinite(row[f"tait_error_pi{k}"]) for k in (1, 2))
+
+
+def test_replace_rows_keeps_other_cases_and_takes_the_new_ones():
+    old = pd.DataFrame({"dx": [1.0, 1.0, 2.0], "corr": ["a", "b", "a"], "e": [1, 2, 3]})
+    new = pd.DataFrame({"dx": [1.0, 3.0], "corr": ["b", "a"], "e": [20, 40]})
+    out = evidence.replace_rows(old, new, ["dx", "corr"])
+    assert out.to_dict("list") == {"dx": [1.0, 2.0, 1.0, 3.0], "corr": ["a", "a", "b", "a"],
+                                   "e": [1, 3, 20, 40]}
