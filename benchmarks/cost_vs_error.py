@@ -18,7 +18,7 @@ and the delay that fits best (accuracy.dam_break_time_shift).
 Usage: python benchmarks/cost_vs_error.py [--spacings 0.01,0.008,0.006,0.004]
        [--hydrostatic-resolutions 20,40,60,80] [--hydrostatic-c0-factor 10]
        [--dam-break-resolutions 20,40,80]
-       [--corrections none,shepard,rusanov,delta] [--parts wedge,hydrostatic,dam_break] [--threads 2]
+       [--corrections none,shepard,rusanov,delta] [--rusanov-eps 0.5] [--parts wedge,hydrostatic,dam_break] [--threads 2]
 → benchmarks/results/cost_vs_error.csv, cost_vs_error.png, hydrostatic_ladder.csv,
   dam_break_ladder.csv
 """
@@ -63,6 +63,8 @@ def main() -> None:
                     help="particles over the dam-break column width a = 0.25 m")
     ap.add_argument("--hydrostatic-c0-factor", type=float, default=10.0,
                     help="the still tank's c0 / u_max, u_max = sqrt(2 g H)")
+    ap.add_argument("--rusanov-eps", type=float, default=evidence.RUSANOV_EPS,
+                    help="strength ε of the Rusanov flux in the wedge ladder (rusanov only)")
     ap.add_argument("--parts", default="wedge,hydrostatic,dam_break")
     ap.add_argument("--append", action="store_true",
                     help="add the rungs to the existing tables (same rung and correction "
@@ -87,8 +89,10 @@ def main() -> None:
         return
     table = evidence.cost_vs_error_table([float(s) for s in args.spacings.split(",")],
                                          args.corrections.split(","), threads=args.threads,
-                                         echo=lambda s: print(s, flush=True))
-    table = _merged(table, RESULTS / "cost_vs_error.csv", args.append)
+                                         echo=lambda s: print(s, flush=True),
+                                         rusanov_eps=args.rusanov_eps)
+    table = _merged(table, RESULTS / "cost_vs_error.csv", args.append,
+                    key=("spacing_m", "correction", "rusanov_eps"))
     table.to_csv(RESULTS / "cost_vs_error.csv", index=False)
     plot_cost_vs_error(table, RESULTS / "cost_vs_error.png")
     for column in ("force_l2_wagner", "force_band", "P2_peak_raw"):

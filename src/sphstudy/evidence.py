@@ -8,6 +8,7 @@ plain numbers (SI units, errors relative, 1).
 from __future__ import annotations
 
 import functools
+import json
 import math
 import resource
 import sys
@@ -19,7 +20,7 @@ import pandas as pd
 import xarray as xr
 
 from . import accuracy, theory
-from .config import make_run_config
+from .config import SolverConfig, make_run_config
 from .diagnostics import SimulationDiverged
 from .filters import sample_rate_of
 from .output import atomic_output
@@ -28,6 +29,8 @@ from .scenes import build_scene
 from .solver import acoustic_time_step
 
 CORRECTIONS = ("none", "shepard", "rusanov", "delta")
+#: the solver's default Rusanov strength ε (SolverConfig.rusanov_eps)
+RUSANOV_EPS = SolverConfig.__dataclass_fields__["rusanov_eps"].default
 
 # ---------------------------------------------------------------- cost vs error
 
@@ -38,19 +41,29 @@ def peak_rss_mb() -> float:
     return peak / 2**20 if sys.platform == "darwin" else peak / 2**10
 
 
+def series_name(correction: str, rusanov_eps: float = RUSANOV_EPS) -> str:
+    """Label of a ladder series: the correction, with the Rusanov strength ε when it is
+    not the default (e.g. ``"rusanov ε=1"``)."""
+    if correction == "rusanov" and rusanov_eps != RUSANOV_EPS:
+        return f"rusanov ε={rusanov_eps:g}"
+    return correction
+
+
 def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
-                      end_time: float = 0.02) -> dict:
+                      end_time: float = 0.02, rusanov_eps: float = RUSANOV_EPS) -> dict:
     """One rung of the wedge ladder: errors (sphstudy.accuracy) and costs as a table row.
 
     The 10° wedge at 3 m/s (wedge2d defaults, half model) runs to ``end_time`` (s; P3
     at 0.45 m is wetted at 16.6 ms).  Costs: solver wall time (s), fluid particle-steps
     per second, and the process's peak resident memory so far (MB; run the finest rung
     last, or alone, to read its own).  Python's tracemalloc is not used: it slowed the run
-    loop 1.7 × (measured at 8 mm).
+    loop 1.7 × (measured at 8 mm).  ``rusanov_eps`` is the Rusanov flux's strength ε (used
+    by ``correction="rusanov"`` only); rows carry it and their :func:`series_name`.
     """
     ds = run("wedge2d", spacing=spacing, correction=correction, end_time=end_time,
-             ratios="1,2,4", threads=threads, progress=False)
+             ratios="1,2,4", threads=threads, progress=False, rusanov_eps=rusanov_eps)
     row = {"spacing_m": spacing, "h_m": float(ds.attrs["h"]), "correction": correction,
+           "rusanov_eps": rusanov_eps, "series": series_name(correction, rusanov_eps),
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads,
            "peak_rss_MB": peak_rss_mb()}
@@ -60,11 +73,21 @@ def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
     for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
         for key in ("peak_raw", "peak_cfc", "arrival", "arrival_cfc"):
             row[f"{gauge}_{key}"] = e[key]
+        row[f"{gauge}_ideal_gauge"] = ideal_gauge_error(e["x"], 2.0 * row["h_m"])
     return row
 
 
+def ideal_gauge_error(x: float, hg: float, *, deadrise: float = 10.0,
+                      velocity: float = 3.0) -> float:
+    """What a gauge of smoothing length ``hg`` (m) at horizontal ``x`` (m) on the wedge's face
+    reads in Wagner's exact flow (theory.wagner_gauge_peak), relative to the Zhao–Faltinsen
+    peak: the error of a perfect solver's raw peak, from the gauge's averaging alone."""
+    ideal = theory.wagner_gauge_peak(x, hg, deadrise, velocity)
+    return ideal / theory.zhao_faltinsen_peak_pressure(velocity) - 1.0
+
+
 def cost_vs_error_table(spacings, corrections=CORRECTIONS, *, threads: int,
-                        echo=None) -> pd.DataFrame:
+                        echo=None, rusanov_eps: float = RUSANOV_EPS) -> pd.DataFrame:
     """The ladder: :func:`cost_vs_error_row` for every spacing (m) × correction.
 
     ``echo`` (optional callable) receives a one-line summary after each run.
@@ -72,10 +95,11 @@ def cost_vs_error_table(spacings, corrections=CORRECTIONS, *, threads: int,
     rows = []
     for spacing in spacings:
         for corr in corrections:
-            r = cost_vs_error_row(float(spacing), corr, threads=threads)
+            r = cost_vs_error_row(float(spacing), corr, threads=threads,
+                                  rusanov_eps=rusanov_eps)
             rows.append(r)
             if echo is not None:
-                echo(f"dx {spacing:g} {corr:8s} {r['wall_s']:7.1f} s "
+                echo(f"dx {spacing:g} {r['series']:8s} {r['wall_s']:7.1f} s "
                      f"{r['particle_steps_per_s'] / 1e6:5.2f} M p-steps/s  force L2 "
                      f"{r['force_l2_wagner']:.3f} (band {r['force_band']:.3f})  P2 raw "
                      f"{r['P2_peak_raw']:+.3f} cfc {r['P2_peak_cfc']:+.3f} "
@@ -93,7 +117,9 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     ``overrides`` go to :func:`sphstudy.run` (e.g. ``spacing``)."""
     ds = run("wedge2d", correction=correction, threads=threads, progress=False, **overrides)
     params = accuracy.scene_params(ds)
-    row = {"correction": correction, "spacing_m": float(ds.attrs["spacing"]),
+    eps = float(json.loads(ds.attrs["config"])["solver"]["rusanov_eps"])
+    row = {"correction": correction, "rusanov_eps": eps,
+           "series": series_name(correction, eps), "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
            "end_time_s": round(float(ds.time.values[-1]), 9),
            "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
@@ -282,10 +308,17 @@ def replace_rows(old: pd.DataFrame, new: pd.DataFrame, key) -> pd.DataFrame:
     return pd.concat([old[keep], new], ignore_index=True)
 
 
+def ladder_series(table: pd.DataFrame) -> pd.Series:
+    """Each ladder row's series: its ``series`` column, else its correction (older tables)."""
+    if "series" in table:
+        return table["series"].fillna(table["correction"])
+    return table["correction"]
+
+
 def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
-    """Observed order: slope of log|error| against log h per correction (least squares)."""
+    """Observed order: slope of log|error| against log h per series (least squares)."""
     out = {}
-    for corr, grp in table.groupby("correction"):
+    for corr, grp in table.groupby(ladder_series(table)):
         err = np.abs(grp[column].to_numpy())
         ok = err > 0
         if ok.sum() >= 2:
@@ -294,9 +327,10 @@ def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
 
 
 def monotone_over_last(table: pd.DataFrame, column: str, rungs: int = 3) -> dict[str, bool]:
-    """Whether |error| decreases strictly over the ``rungs`` finest rungs, per correction."""
+    """Whether |error| decreases strictly over the ``rungs`` finest rungs, per series."""
     out = {}
-    for corr, grp in table.sort_values("h_m", ascending=False).groupby("correction"):
+    table = table.sort_values("h_m", ascending=False)
+    for corr, grp in table.groupby(ladder_series(table)):
         err = np.abs(grp[column].to_numpy())[-rungs:]
         out[corr] = bool(err.size == rungs and np.all(np.diff(err) < 0))
     return out
@@ -486,7 +520,7 @@ def write_stability(corrections, *, threads: int, table_out, plot_out) -> None:
 
 
 __all__ = ["CORRECTIONS", "StressCase", "convergence_order", "cost_vs_error_row",
-           "cost_vs_error_table", "dam_break_row", "dam_break_table", "hydrostatic_row",
+           "cost_vs_error_table", "dam_break_row", "ideal_gauge_error", "ladder_series", "series_name", "dam_break_table", "hydrostatic_row",
            "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "replace_rows",
            "spread_summary",
            "stability_summary", "stability_table", "stress_cases", "stress_row",

@@ -136,12 +136,14 @@ def plot_cost_vs_error(table: pd.DataFrame, out: str | Path) -> Path:
     the vertical force's L2 error against Wagner and its distance to the [modified
     Logvinovich, Wagner] band over the wetting phase, and the |P2 peak error| (Π = 2, raw)."""
     from matplotlib.ticker import NullFormatter
+
+    from .evidence import ladder_series
     panels = (("force_l2_wagner", "force L2 error vs Wagner", "vertical force, wetting phase"),
               ("force_band", "distance to [MLM, Wagner] band", "vertical force, wetting phase"),
               ("P2_peak_raw", "|P2 peak error| vs Zhao–Faltinsen", "P2, Π = 2, raw"))
     fig, axes = plt.subplots(1, len(panels), figsize=(15, 4), constrained_layout=True)
     for ax, (col, ylabel, title) in zip(axes, panels):
-        for corr, grp in table.groupby("correction"):
+        for corr, grp in table.groupby(ladder_series(table)):
             grp = grp.sort_values("wall_s")
             ax.loglog(grp.wall_s, np.abs(grp[col]), marker="o", label=corr)
         ax.set(xlabel="solver wall time (s)", ylabel=ylabel, title=title)

@@ -91,6 +91,55 @@ def wagner_outer_pressure(x, t, deadrise_deg: float, velocity: float, *,
     return np.where(inside, rho0 * velocity * c * c_dot / root, 0.0)
 
 
+def wagner_field_pressure(x, z, t, deadrise_deg: float, velocity: float, *,
+                          rho0: float = 1000.0):
+    """Wagner's linearised pressure in the water, Pa (Wagner 1932, flat-plate problem).
+
+    p = −ρ V c ċ Re[i / √((ζ − c)(ζ + c))], ζ = x + i z, at depth z < 0 (m) below the calm
+    surface and horizontal x (m) from the keel, c = c(t) (:func:`wagner_half_width`):
+    p = −ρ ∂φ/∂t of the potential φ = Re[−i V (√(ζ² − c²) − ζ)].  Below the plate
+    (z → 0⁻, |x| < c) it is :func:`wagner_outer_pressure`; on the free surface
+    (z = 0, |x| > c) it is zero; it decays as 1/|ζ| and is singular at x = ±c, where the
+    real jet root caps it at :func:`wagner_peak_pressure`.
+    """
+    c = wagner_half_width(t, deadrise_deg, velocity)
+    c_dot = wagner_half_width(1.0, deadrise_deg, velocity)
+    zeta = np.asarray(x, float) + 1j * np.minimum(np.asarray(z, float), -1e-12)
+    # principal branches of the two roots: the product has its cut on [−c, c] only
+    return -rho0 * velocity * c * c_dot * (1j / (np.sqrt(zeta - c) * np.sqrt(zeta + c))).real
+
+
+def wagner_gauge_peak(x_gauge: float, hg: float, deadrise_deg: float, velocity: float, *,
+                      rho0: float = 1000.0, samples: int = 240) -> float:
+    """Largest reading of an ideal pressure gauge of smoothing length ``hg`` (m) on the face at
+    horizontal ``x_gauge`` (m) as Wagner's flow passes it, Pa.
+
+    The gauge averages :func:`wagner_field_pressure`, capped at the jet-root peak ½ ρ ċ²
+    (the inner solution's maximum), with Wendland C2 weights over the water inside its
+    support (the half-disk of radius 2 hg below the face) and normalises by their sum, as
+    sphstudy's gauges do (paper §4); the reading is maximised over the root position
+    c(t).  It is what a gauge with hg = Π h reads in an exact flow: the smoothing part of
+    a gauge's error, apart from the solver's.  Cap and linearisation are good to the width
+    of the jet root, δ = π V² c / (8 ċ²) (1.5 mm at 0.3 m, 10°, 3 m/s).
+    """
+    radius = 2.0 * hg
+    u = np.linspace(-radius, radius, samples)
+    v = np.linspace(-radius, 0.0, samples // 2)
+    du, dv = np.meshgrid(u, v)
+    q = np.hypot(du, dv) / hg
+    weight = np.where(q < 2.0, (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0), 0.0)
+    c_dot = wagner_half_width(1.0, deadrise_deg, velocity)
+    cap = wagner_peak_pressure(deadrise_deg, velocity, rho0=rho0)
+    best = 0.0
+    for c in np.linspace(x_gauge - 2.0 * radius, x_gauge + 2.0 * radius, 201):
+        if c <= 0.0:
+            continue
+        p = wagner_field_pressure(x_gauge + du, dv, c / c_dot, deadrise_deg, velocity,
+                                  rho0=rho0)
+        best = max(best, float((np.minimum(p, cap) * weight).sum() / weight.sum()))
+    return best
+
+
 def mlm_peak_pressure(deadrise_deg: float, velocity: float, *, rho0: float = 1000.0) -> float:
     """Modified Logvinovich model peak ½ρV² [π²/(4 sin²β) − sin²β], Pa (Korobkin 2004).
 

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pandas as pd
+import pytest
 import xarray as xr
 
 from sphstudy import evidence
@@ -79,6 +80,21 @@ def test_convergence_order_and_monotone_decrease():
     assert evidence.monotone_over_last(table, "e") == {"a": True, "b": False}
 
 
+def test_ladder_series_keep_a_rusanov_strength_apart_from_the_default():
+    # the same correction at two strengths ε is two series; tables without the column
+    # (older records) fall back to the correction
+    assert evidence.series_name("rusanov") == "rusanov"
+    assert evidence.series_name("rusanov", 1.0) == "rusanov ε=1"
+    assert evidence.series_name("delta", 1.0) == "delta"      # ε only acts in rusanov
+    h = np.array([4.0, 2.0, 1.0])
+    table = pd.DataFrame({"h_m": np.tile(h, 2), "correction": ["rusanov"] * 6,
+                          "series": ["rusanov"] * 3 + ["rusanov ε=1"] * 3,
+                          "e": np.r_[[0.3, 0.1, 0.2], 0.1 * h]})
+    assert evidence.monotone_over_last(table, "e") == {"rusanov": False, "rusanov ε=1": True}
+    assert math.isclose(evidence.convergence_order(table, "e")["rusanov ε=1"], 1.0)
+    assert list(evidence.ladder_series(table.drop(columns="series"))) == ["rusanov"] * 6
+
+
 def test_dam_break_rung_reports_the_front_error_window():
     # 10 particles over a: the whole run takes about a second; the errors at T = 1 and
     # 2.5 lie inside the window, so neither can exceed the window's largest
@@ -121,6 +137,7 @@ def test_wedge_spread_runs_differ_only_in_their_sample_rate():
     same = table.drop(columns="wall_s")
     assert same.iloc[0].equals(same.iloc[2])
     assert np.isfinite(table.P1_peak_raw).all()
+    assert list(table.series) == ["rusanov"] * 3 and (table.rusanov_eps == 0.5).all()
 
 
 def test_still_tank_rung_records_its_sound_speed():
@@ -137,3 +154,12 @@ def test_replace_rows_keeps_other_cases_and_takes_the_new_ones():
     out = evidence.replace_rows(old, new, ["dx", "corr"])
     assert out.to_dict("list") == {"dx": [1.0, 2.0, 1.0, 3.0], "corr": ["a", "a", "b", "a"],
                                    "e": [1, 3, 20, 40]}
+
+
+def test_ideal_gauge_error_is_the_root_peak_for_a_point_gauge():
+    # a point gauge reads Wagner's ½ρċ² = 357.1 kPa, +2.0 % over the Zhao–Faltinsen 350 kPa;
+    # the Π = 2 gauge of the 2 mm rung (hg = 6 mm) reads less
+    x = 0.30 * math.cos(math.radians(10.0))
+    assert evidence.ideal_gauge_error(x, 1e-5) == pytest.approx(357.1 / 350.0 - 1, abs=0.005)
+    assert evidence.ideal_gauge_error(x, 0.006) < evidence.ideal_gauge_error(x, 0.0045) < 0.02
+

@@ -28,6 +28,40 @@ def test_wagner_distribution_keel_value_and_half_width():
     assert theory.wagner_outer_pressure(0.9 * c, t, 10.0, 3.0) > 80.2e3    # rises to the root
 
 
+def test_wagner_field_meets_the_plate_pressure_the_free_surface_and_laplace():
+    import numpy as np
+    t = 0.01
+    c = theory.wagner_half_width(t, 10.0, 3.0)
+    x = np.array([0.0, 0.5 * c, 0.95 * c])
+    # just below the plate it is the outer distribution (an independent closed form)
+    assert theory.wagner_field_pressure(x, -1e-9 * c, t, 10.0, 3.0) == pytest.approx(
+        theory.wagner_outer_pressure(x, t, 10.0, 3.0), rel=1e-6)
+    # p = 0 on the free surface beyond the root, and ~1/r far away
+    assert abs(theory.wagner_field_pressure(1.5 * c, -1e-12, t, 10.0, 3.0)) < 1e-3
+    far = [theory.wagner_field_pressure(0.0, -r * c, t, 10.0, 3.0) for r in (50.0, 100.0)]
+    assert far[0] / far[1] == pytest.approx(2.0, rel=1e-3)
+    # harmonic (p = −ρ ∂φ/∂t of a potential flow): the two second differences cancel, to
+    # the stencil's relative O(d²) = 1e-4 at d = c/100; a non-harmonic field would leave
+    # a sum of their own size
+    x0, z0, d = 0.3 * c, -0.2 * c, 1e-2 * c
+
+    def p(a, b):
+        return theory.wagner_field_pressure(x0 + a, z0 + b, t, 10.0, 3.0)
+    pxx, pzz = p(d, 0) + p(-d, 0) - 2 * p(0, 0), p(0, d) + p(0, -d) - 2 * p(0, 0)
+    assert abs(pxx) > 1.0 and abs(pxx + pzz) < 1e-3 * abs(pxx)
+
+
+def test_ideal_gauge_reads_the_root_peak_when_small_and_less_when_large():
+    # a gauge much smaller than the jet-root region reads the capped root pressure ½ρċ²;
+    # its support average falls as hg grows (the paper's smoothing effect of Π)
+    x = 0.30 * 0.98481                                   # P2: 0.30 m along the 10° face
+    peak = theory.wagner_peak_pressure(10.0, 3.0)
+    small = theory.wagner_gauge_peak(x, 1e-5, 10.0, 3.0)
+    assert small == pytest.approx(peak, rel=0.01)
+    readings = [theory.wagner_gauge_peak(x, hg, 10.0, 3.0) for hg in (0.003, 0.006, 0.012)]
+    assert readings[0] > readings[1] > readings[2] > 0.5 * peak
+
+
 def test_logvinovich_and_zhao_faltinsen_numbers():
     cp = theory.mlm_peak_pressure(10.0, 1.0) / 500.0
     assert cp == pytest.approx(81.80, rel=1e-3)
