@@ -23,6 +23,11 @@ def scene_params(ds: xr.Dataset) -> dict:
     return json.loads(ds.attrs["config"])["params"]
 
 
+def solver_settings(ds: xr.Dataset) -> dict:
+    """The solver settings a run dataset was made with (its ``config`` attribute)."""
+    return json.loads(ds.attrs["config"])["solver"]
+
+
 def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
                       cfc: float | None = 1000.0) -> dict:
     """Per gauge of a ``wedge2d`` run: peak (raw and CFC-filtered) and arrival errors.
@@ -184,7 +189,7 @@ def hydrostatic_gauge_error(ds: xr.Dataset, *, ratio: float | None = None,
     depth = float(p["depth"])
     g = float(ds.attrs["gravity"])
     rho0 = float(ds.attrs["rho0"])
-    gamma = float(json.loads(ds.attrs["config"])["solver"]["gamma"])
+    gamma = float(solver_settings(ds)["gamma"])
     worst = 0.0
     for name, frac in (("P025", 0.25), ("P050", 0.5), ("P075", 0.75)):
         if reference == "tait":

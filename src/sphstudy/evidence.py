@@ -8,7 +8,6 @@ plain numbers (SI units, errors relative, 1).
 from __future__ import annotations
 
 import functools
-import json
 import math
 import resource
 import sys
@@ -117,7 +116,7 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     ``overrides`` go to :func:`sphstudy.run` (e.g. ``spacing``)."""
     ds = run("wedge2d", correction=correction, threads=threads, progress=False, **overrides)
     params = accuracy.scene_params(ds)
-    eps = float(json.loads(ds.attrs["config"])["solver"]["rusanov_eps"])
+    eps = float(accuracy.solver_settings(ds)["rusanov_eps"])
     row = {"correction": correction, "rusanov_eps": eps,
            "series": series_name(correction, eps), "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
@@ -520,9 +519,9 @@ def write_stability(corrections, *, threads: int, table_out, plot_out) -> None:
 
 
 __all__ = ["CORRECTIONS", "StressCase", "convergence_order", "cost_vs_error_row",
-           "cost_vs_error_table", "dam_break_row", "ideal_gauge_error", "ladder_series", "series_name", "dam_break_table", "hydrostatic_row",
-           "hydrostatic_table", "monotone_over_last", "nan_outside_dry", "replace_rows",
-           "spread_summary",
+           "cost_vs_error_table", "dam_break_row", "dam_break_table", "hydrostatic_row",
+           "hydrostatic_table", "ideal_gauge_error", "ladder_series", "monotone_over_last",
+           "nan_outside_dry", "replace_rows", "series_name", "spread_summary",
            "stability_summary", "stability_table", "stress_cases", "stress_row",
            "stress_settings", "wedge_root_row", "wedge_scene_check", "wedge_spread_table",
            "write_cost_vs_error", "write_stability"]
