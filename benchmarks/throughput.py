@@ -30,9 +30,9 @@ from pathlib import Path
 
 import numba
 import numpy as np
+from scipy.spatial import cKDTree
 
 from sphstudy.config import make_run_config
-from sphstudy.numerics.neighbors import count_pairs_cell_list
 from sphstudy.scenes import build_scene
 from sphstudy.solver import Simulation
 
@@ -48,17 +48,10 @@ def build(spacing: float) -> Simulation:
 
 
 def mean_neighbours(sim: Simulation) -> float:
-    """Mean number of fluid and wall neighbours within 2h (self excluded)."""
-    g = sim.grid
-    pos = np.vstack([sim.fluid.pos, sim.boundary.pos])
-    from sphstudy.numerics.neighbors import build_cell_list
-    start = np.zeros_like(g.f_start)
-    order = np.zeros(pos.shape[0], np.int64)
-    cell = np.zeros(pos.shape[0], np.int64)
-    build_cell_list(pos, g.lo, g.inv_cell, g.dims, cell, start, np.zeros_like(g.f_fill), order, 2)
-    counts = np.zeros(pos.shape[0], np.int64)
-    count_pairs_cell_list(pos, 2 * sim.h, g.lo, g.inv_cell, g.dims, g.reach, start, order, counts)
-    return float(counts[: sim.fluid.pos.shape[0]].mean())
+    """Mean number of fluid and wall neighbours within 2h of a fluid particle (self excluded)."""
+    tree = cKDTree(np.vstack([sim.fluid.pos, sim.boundary.pos]))
+    counts = tree.query_ball_point(sim.fluid.pos, 2 * sim.h, return_length=True)
+    return float(np.mean(counts - 1))
 
 
 def time_batch(sim: Simulation, steps: int) -> float:
@@ -140,7 +133,7 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     for corr in ("shepard", "rusanov", "delta"):
         sims[corr] = Simulation(base.scene, dataclasses.replace(base.cfg, correction=corr))
     sims["hydrostatic_2d"] = hydrostatic(2, 0.005)
-    sims["hydrostatic_3d"] = hydrostatic(3, 0.029)
+    sims["hydrostatic_3d"] = hydrostatic(3, 1.0 / 34)     # 34³ = 39 304 particles
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
     for sim in sims.values():
         sim.advance_to(sim.t + 1e-4)

@@ -16,6 +16,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from .state import CORRECTION_NAMES, CORRECTIONS
+
 
 class ConfigError(ValueError):
     """Invalid input; the message names the field, the value and the allowed range."""
@@ -141,11 +143,9 @@ class SolverConfig:
                                "the energy supplied to it (initial kinetic energy, work of "
                                "moving walls and bodies, potential and elastic energy "
                                "released) + 1e-3 × ½ M u_max²", lo=0.0, hi=1e6, lo_open=True)
-    correction: str = spec("none", "pressure correction: none, shepard (density "
-                           "re-initialisation every shepard_every steps, paper eq. 3), rusanov "
-                           "(acoustic Riemann flux, paper eqs. 4-6) or delta (δ-SPH density "
-                           "diffusion, hydrostatic part removed)",
-                           choices=("none", "shepard", "rusanov", "delta"))
+    correction: str = spec("none", "pressure correction: " + "; ".join(
+        f"{name} ({doc})" for name, (_, doc) in CORRECTIONS.items()),
+        choices=CORRECTION_NAMES)
     rusanov_eps: float = spec(0.5, "strength ε of the Rusanov flux (paper: about 0.5)",
                               lo=0.0, hi=2.0, lo_open=True)
     shepard_every: int = spec(20, "steps between Shepard re-initialisations (paper: f = 20)",

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from .numerics.checks import energy_supplied, fluid_energies
 from .state import (STATUS_DENSITY_BAND, STATUS_ENERGY, STATUS_LEFT_DOMAIN, STATUS_NAMES,
                     STATUS_NONFINITE, STATUS_PENETRATION, STATUS_SPEED)
 
@@ -47,7 +48,6 @@ def diagnose(sim, status: int) -> SimulationDiverged:
                    + "; ".join(f"id {f.ids[i]} Σ V W = {f.wall_sum[i]:.3f} at "
                                f"{np.round(f.pos[i], 4).tolist()} m" for i in idx))
     elif status in (STATUS_SPEED, STATUS_ENERGY):
-        from .numerics.integrate import energy_supplied, fluid_energies
         speed = np.linalg.norm(f.vel, axis=1)
         idx = _worst(speed)
         ek, ep, ee = fluid_energies(f.pos, f.vel, f.rho, f.mass, prm)

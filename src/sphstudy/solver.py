@@ -12,14 +12,16 @@ import numpy as np
 
 from .config import SolverConfig
 from .diagnostics import SimulationDiverged, diagnose
+from .numerics.bodies import body_accelerations, place_body_particles
+from .numerics.checks import fluid_energies
+from .numerics.eos import tait_density_array
 from .numerics.gauges import gauge_pressure
-from .numerics.integrate import (advance, body_accelerations, build_boundary_cells,
-                                 fluid_energies,
-                                 evaluate_loads, evaluate_rates, place_body_particles)
+from .numerics.integrate import advance, build_boundary_cells, evaluate_loads, evaluate_rates
 from .numerics.smoothing import wendland_c2_alpha
 from .scenes.base import SceneDescription
-from .state import (BODY_DYNAMIC, BODY_FIXED, BODY_PRESCRIBED, STATUS_OK, Bodies, Params,
-                    empty_boundary, empty_fluid, make_grid, make_scratch)
+from .state import (BODY_DYNAMIC, BODY_FIXED, BODY_PRESCRIBED, CORRECTION_DELTA,
+                    CORRECTION_RUSANOV, CORRECTION_SHEPARD, CORRECTIONS, STATUS_OK, Bodies,
+                    Params, empty_boundary, empty_fluid, make_grid, make_scratch)
 
 #: absolute slack of the energy check, as a fraction of ½ M u_max² (all the fluid at the
 #: scene's expected maximum speed): keeps round-off in a fluid at rest from tripping it
@@ -48,9 +50,16 @@ def acoustic_time_step(cfg: SolverConfig, scene: SceneDescription) -> float:
     return cfg.cfl * cfg.h_factor * scene.spacing / sound_speed(cfg, scene.u_max)
 
 
-def inverse_tait(p, *, rho0: float, B: float, gamma: float):
-    """Density (kg/m³) at pressure p (Pa, relative to p0): ρ0 (1 + p/B)^(1/γ), base floored at 1e-3."""
-    return rho0 * np.maximum(1.0 + p / B, 1e-3) ** (1.0 / gamma)
+def correction_params(cfg: SolverConfig, *, h: float, c0: float) -> dict:
+    """The ``correction*`` block of :class:`~sphstudy.state.Params` for ``cfg.correction``:
+    its code, period (steps), strength and hydrostatic density gradient (SI)."""
+    code = CORRECTIONS[cfg.correction][0]
+    every = int(cfg.shepard_every) if code == CORRECTION_SHEPARD else 0
+    strength = (cfg.rusanov_eps if code == CORRECTION_RUSANOV
+                else cfg.delta * h * c0 if code == CORRECTION_DELTA else 0.0)
+    return {"correction": code, "correction_every": every,
+            "correction_strength": float(strength),
+            "correction_hydro": cfg.rho0 * cfg.gravity / (c0 * c0)}
 
 
 def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
@@ -73,17 +82,13 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         * scene.n_fluid * scene.u_max ** 2, ek0=0.0, ep0=0.0, ee0=0.0,
         p_wall_min=cfg.p0 + cfg.wall_min_pressure,
         p_min=cfg.cavitation_pressure,
-        rho_cav=float(inverse_tait(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
-                                   gamma=cfg.gamma)),
+        rho_cav=float(tait_density_array(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
+                                         gamma=cfg.gamma)),
         moving=int(bool(kinds - {"fixed"})), dynamic=int("dynamic" in kinds),
         loads=int(bool(scene.bodies) or bool(scene.segments)), spray_z=float(scene.spray_z),
         dom_lo=np.array(scene.domain_lo, dtype=np.float64),
         dom_hi=np.array(scene.domain_hi, dtype=np.float64),
-        reorder_every=int(cfg.reorder_every),
-        shepard_every=int(cfg.shepard_every) if cfg.correction == "shepard" else 0,
-        delta_coef=cfg.delta * h * c0 if cfg.correction == "delta" else 0.0,
-        delta_hydro=cfg.rho0 * cfg.gravity / (c0 * c0),
-        rusanov_eps=cfg.rusanov_eps if cfg.correction == "rusanov" else 0.0)
+        reorder_every=int(cfg.reorder_every), **correction_params(cfg, h=h, c0=c0))
 
 
 class Simulation:
@@ -133,7 +138,7 @@ class Simulation:
         f.vel[:] = sc.fluid_vel
         # hydrostatic start: p = ρ0 g depth, density from the inverse Tait EOS
         p = prm.rho0 * prm.g * np.asarray(sc.fluid_depth)
-        f.rho[:] = inverse_tait(p, rho0=prm.rho0, B=prm.B, gamma=prm.gamma)
+        f.rho[:] = tait_density_array(p, rho0=prm.rho0, B=prm.B, gamma=prm.gamma)
         f.mass[:] = f.rho * vol
         nw = sc.n_wall
         b.pos[:nw] = sc.wall_pos

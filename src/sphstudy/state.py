@@ -52,7 +52,7 @@ class Fluid(NamedTuple):
     wall_power : (n,) W/kg, Σ_b a_ib · v_b: power of the moving walls' and bodies'
         forces on the particle per unit mass (energy check).
     vel_half, rho_half : half-step scratch of the integrator.
-    packed : (n, 2 dim + 4) neighbour rows in cell order (see numerics.interactions).
+    packed : (n, 2 dim + PACK_SCALARS) neighbour rows in cell order (see ``PACK_*``).
     """
 
     pos: np.ndarray
@@ -78,7 +78,7 @@ class Boundary(NamedTuple):
     pos, vel, acc : (nb, dim) m, m/s, m/s² of the wall material point.
     vol : (nb,) m³ (m² in 2D) particle volume; p, rho : the extrapolated wall
     state filled every evaluation (Pa, kg/m³); packed : (nb, 2 dim + 4) rows
-    in cell order.  body : (nb,) index of the rigid body a particle belongs to
+    in cell order (``PACK_*``).  body : (nb,) index of the rigid body a particle belongs to
     (−1: fixed wall); local : (nb, dim) m its body-frame position; force :
     (nb, dim) N (N/m in 2D) hydrodynamic force on it from the last evaluation;
     wet : (nb,) 1.0 where fluid lies within its support at the last evaluation.
@@ -95,6 +95,33 @@ class Boundary(NamedTuple):
     local: np.ndarray
     force: np.ndarray
     wet: np.ndarray
+
+
+#: Columns of a packed neighbour row (one row per particle, in cell order): positions in
+#: [0, dim), velocities in [dim, 2 dim), then the scalars at 2 dim + PACK_*.
+PACK_RHO = 0        # density ρ, kg/m³
+PACK_PR = 1         # p/ρ², Pa·m⁶/kg² (the momentum equation's pressure term)
+PACK_C = 2          # sound speed c, m/s
+PACK_M = 3          # mass m, kg (kg/m in 2D); a wall particle's ρ_w V_w
+PACK_SCALARS = 4
+
+#: Pressure corrections, the one table: name → (integer code, what it does).  Every other
+#: list of corrections (config choices, workflow schema, evidence grids, tests) derives
+#: from it; the numerics branch on the code (``numerics/corrections.py``).
+CORRECTION_NONE = 0
+CORRECTION_SHEPARD = 1
+CORRECTION_RUSANOV = 2
+CORRECTION_DELTA = 3
+CORRECTIONS = {
+    "none": (CORRECTION_NONE, "no correction"),
+    "shepard": (CORRECTION_SHEPARD, "density re-initialisation every shepard_every steps "
+                "(paper eq. 3)"),
+    "rusanov": (CORRECTION_RUSANOV, "acoustic Riemann (Rusanov/GPH) flux in the continuity "
+                "equation, strength rusanov_eps (paper eqs. 4-6)"),
+    "delta": (CORRECTION_DELTA, "δ-SPH density diffusion, strength delta, hydrostatic part "
+              "removed"),
+}
+CORRECTION_NAMES = tuple(CORRECTIONS)
 
 
 #: body motion modes
@@ -214,10 +241,14 @@ class Params(NamedTuple):
     dom_lo: np.ndarray  # (dim,) domain box, m; leaving it stops the run
     dom_hi: np.ndarray
     reorder_every: int  # steps between reorderings of the fluid arrays
-    shepard_every: int  # steps between Shepard density filters (0: off)
-    delta_coef: float   # δ h c0 of the δ-SPH density diffusion (0: off), m²/s
-    delta_hydro: float  # ρ0 g / c0² of its hydrostatic correction, kg/m⁴
-    rusanov_eps: float  # strength ε of the acoustic Riemann (Rusanov/GPH) terms (0: off)
+    # the active pressure correction (one block; numba's parallel kernels take no nested
+    # bundles): its CORRECTION_* code, the steps between periodic re-initialisations
+    # (shepard, else 0), its strength (ε of the Rusanov flux, or δ h c0 of δ-SPH in m²/s;
+    # else 0) and ρ0 g / c0² (kg/m⁴), the hydrostatic density gradient diffusion removes
+    correction: int
+    correction_every: int
+    correction_strength: float
+    correction_hydro: float
 
 
 def empty_fluid(n: int, dim: int) -> Fluid:
@@ -228,7 +259,7 @@ def empty_fluid(n: int, dim: int) -> Fluid:
                  ids=np.arange(n, dtype=np.int64), acc=vec(), drho=sca(),
                  p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), wall_power=sca(),
                  vel_half=vec(), rho_half=sca(),
-                 packed=np.zeros((n, 2 * dim + 4)))
+                 packed=np.zeros((n, 2 * dim + PACK_SCALARS)))
 
 
 def empty_boundary(nb: int, dim: int) -> Boundary:
@@ -236,7 +267,7 @@ def empty_boundary(nb: int, dim: int) -> Boundary:
     vec = lambda: np.zeros((nb, dim))  # noqa: E731
     sca = lambda: np.zeros(nb)  # noqa: E731
     return Boundary(pos=vec(), vel=vec(), acc=vec(), vol=sca(), p=sca(),
-                    rho=sca(), packed=np.zeros((nb, 2 * dim + 4)),
+                    rho=sca(), packed=np.zeros((nb, 2 * dim + PACK_SCALARS)),
                     body=np.full(nb, -1, np.int64), local=vec(), force=vec(), wet=sca())
 
 

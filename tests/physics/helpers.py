@@ -3,10 +3,11 @@
 import numpy as np
 
 from sphstudy.config import make_run_config
-from sphstudy.numerics.gauges import kernel_average_brute_force
 from sphstudy.numerics.smoothing import wendland_c2_alpha
 from sphstudy.scenes import build_scene
 from sphstudy.solver import Simulation
+
+from ..twins import kernel_average_brute_force
 
 
 def simulation(scene: str, **overrides) -> Simulation:

@@ -80,7 +80,7 @@ def test_leaving_below_spray_z_stops_with_a_diagnosis():
 
 
 def test_cavitation_floor_of_the_eos():
-    from sphstudy.numerics.interactions import tait_pressure
+    from sphstudy.numerics.eos import tait_pressure
     sim = Simulation(_droplet(2), SolverConfig(gravity=0.0, progress=False,
                                                cavitation_pressure=-5e3))
     prm = sim.prm

@@ -1,12 +1,12 @@
-"""Cell-list neighbour search equals the brute-force search."""
+"""The engine's cell lists and traversal find exactly the pairs of a brute-force search."""
 
 import numpy as np
 import pytest
 
-from sphstudy.numerics.neighbors import (build_cell_list, gather_rows,
-                                         neighbour_pairs_brute_force,
-                                         neighbour_pairs_cell_list)
+from sphstudy.numerics.neighbors import build_cell_list, gather_rows
 from sphstudy.state import make_grid
+
+from ..twins import neighbour_pairs_brute_force, neighbour_pairs_engine
 
 
 def _sorted_pairs(p):
@@ -16,7 +16,7 @@ def _sorted_pairs(p):
 def _cell_pairs(pos, radius, reach, lo, hi):
     g = make_grid(lo, hi, radius, reach, pos.shape[0], 0)
     build_cell_list(pos, g.lo, g.inv_cell, g.dims, g.f_cell, g.f_start, g.f_fill, g.f_order, 2)
-    pairs = neighbour_pairs_cell_list(pos, radius, g.lo, g.inv_cell, g.dims, g.reach,
+    pairs = neighbour_pairs_engine(pos, radius, g.lo, g.inv_cell, g.dims, g.reach,
                                       g.f_start, g.f_order)
     return pairs, g
 

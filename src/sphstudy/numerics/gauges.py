@@ -11,31 +11,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .interactions import tait_pressure
-from .neighbors import cell_window
+from .eos import tait_pressure
+from .neighbors import cell_window, row_span, window_row
 from .smoothing import wendland_c2, wendland_c2_alpha
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def kernel_average_brute_force(points, pos, values, vol, hg, alpha_g, out_value, out_sum):
-    """Shepard average of ``values`` at ``points`` by an O(M·N) search (test twin).
-
-    out_value : (m,) averaged value (NaN where Σ V W = 0); out_sum : (m,) Σ V W (1).
-    """
-    dim = pos.shape[1]
-    for g in prange(points.shape[0]):
-        s = 0.0
-        sv = 0.0
-        for j in range(pos.shape[0]):
-            r2 = 0.0
-            for d in range(dim):
-                dx = points[g, d] - pos[j, d]
-                r2 += dx * dx
-            w = wendland_c2(math.sqrt(r2), hg, alpha_g) * vol[j]
-            s += w
-            sv += w * values[j]
-        out_sum[g] = s
-        out_value[g] = sv / s if s > 0.0 else math.nan
 
 
 @njit(cache=True, error_model="numpy")
@@ -47,21 +25,18 @@ def _gauge_sums(x, hg, pos, rho, mass, bpos, bp, bvol, bwet, walls, grid, prm):
     gauge on a surface.
     """
     dim = pos.shape[1]
-    lo = grid.lo
-    dims = grid.dims
-    nx = dims[0]
     alpha_g = wendland_c2_alpha(hg, dim)
     rc = int(math.ceil(2.0 * hg * grid.inv_cell))
     x2 = x[2] if dim == 3 else 0.0
-    cx, y_lo, y_hi, z_lo, z_hi = cell_window(x[0], x[1], x2, dim, lo, grid.inv_cell, dims, rc)
+    cx, y_lo, y_hi, z_lo, z_hi = cell_window(x[0], x[1], x2, dim, grid.lo, grid.inv_cell,
+                                             grid.dims, rc)
     support2 = 4.0 * hg * hg
     s = 0.0
     sp = 0.0
     for iz in range(z_lo, z_hi):
         for iy in range(y_lo, y_hi):
-            row = iz if dim == 2 else iy + dims[1] * iz
-            a = grid.f_start[row * nx + max(cx - rc, 0)]
-            e = grid.f_start[row * nx + min(cx + rc, nx - 1) + 1]
+            row = window_row(iy, iz, dim, grid.dims)
+            a, e = row_span(grid.f_start, grid.dims, rc, cx, row)
             for k in range(a, e):
                 j = grid.f_order[k]
                 r2 = 0.0
@@ -75,8 +50,7 @@ def _gauge_sums(x, hg, pos, rho, mass, bpos, bp, bvol, bwet, walls, grid, prm):
                     sp += w * (p - prm.p0)
             if not walls:
                 continue
-            a = grid.b_start[row * nx + max(cx - rc, 0)]
-            e = grid.b_start[row * nx + min(cx + rc, nx - 1) + 1]
+            a, e = row_span(grid.b_start, grid.dims, rc, cx, row)
             for k in range(a, e):
                 j = grid.b_order[k]
                 if bwet[j] == 0.0:

@@ -16,12 +16,15 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..state import (BODY_DYNAMIC, BODY_PRESCRIBED, STATUS_DENSITY_BAND,
-                     STATUS_DT_COLLAPSE, STATUS_ENERGY, STATUS_LEFT_DOMAIN, STATUS_NONFINITE,
-                     STATUS_OK, STATUS_PENETRATION, STATUS_SPEED)
-from .interactions import (boundary_forces, fluid_rates_2d, fluid_rates_3d, pack_fluid,
-                           shepard_density, tait_internal_energy, wall_state)
+from ..state import STATUS_DT_COLLAPSE, STATUS_OK
+from .bodies import (body_loads, correct_bodies, place_body_particles,
+                     predict_bodies)
+from .checks import _particle_energies, energy_supplied, step_status
+from .corrections import periodic_correction
 from .neighbors import build_cell_list, gather, gather_rows
+from .pairs import pack_fluid
+from .rates import fluid_rates_2d, fluid_rates_3d
+from .walls import boundary_forces, wall_state
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -146,41 +149,6 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wa
     return n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _particle_energies(i, pos, v2, rho, mass, prm):
-    """(½ m v², m g z, m e(ρ)) of particle i (J, J/m in 2D); v2 = |v|² (m²/s²)."""
-    m = mass[i]
-    return (0.5 * m * v2, m * prm.g * pos[i, pos.shape[1] - 1],
-            m * tait_internal_energy(rho[i], prm))
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def fluid_energies(pos, vel, rho, mass, prm):
-    """(kinetic Σ ½ m v², potential Σ m g z, elastic Σ m e(ρ)) of the fluid, J (J/m in 2D);
-    retired spray (mass 0) counts nothing."""
-    ek = 0.0
-    ep = 0.0
-    ee = 0.0
-    for i in prange(pos.shape[0]):
-        if mass[i] > 0.0:
-            v2 = 0.0
-            for d in range(pos.shape[1]):
-                v2 += vel[i, d] * vel[i, d]
-            k, p, e = _particle_energies(i, pos, v2, rho, mass, prm)
-            ek += k
-            ep += p
-            ee += e
-    return ek, ep, ee
-
-
-@njit(cache=True)
-def energy_supplied(ep, ee, work_in, prm):
-    """Energy the fluid can have drawn on since t = 0 (J, J/m in 2D): its initial
-    kinetic energy, the work of the moving walls and bodies, and the potential and
-    elastic energy it has released since (each counted only when released)."""
-    return prm.ek0 + work_in + max(prm.ep0 - ep, 0.0) + max(prm.ee0 - ee, 0.0)
-
-
 @njit(cache=True)
 def reorder_fluid(f, grid, scratch):
     """Permute every fluid array into cell order (memory locality); order becomes identity."""
@@ -223,131 +191,6 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder):
                        f.wall_power)
 
 
-@njit(cache=True, inline="always")
-def rotate_xz(lx, lz, angle):
-    """Rotate the (x, z) components of a body-frame vector by the pitch ``angle`` (rad)."""
-    c = math.cos(angle)
-    s = math.sin(angle)
-    return c * lx - s * lz, s * lx + c * lz
-
-
-@njit(cache=True)
-def table_state(bd, k, t):
-    """Prescribed pose of body k at time t (s), linear in the motion table.
-
-    Returns (segment index, weight, 1/Δt of the segment); times beyond the
-    table continue its last segment.
-    """
-    a = bd.tab_start[k]
-    e = bd.tab_start[k + 1]
-    i = a
-    while i < e - 2 and bd.tab_t[i + 1] <= t:
-        i += 1
-    inv = 1.0 / (bd.tab_t[i + 1] - bd.tab_t[i])
-    return i, (t - bd.tab_t[i]) * inv, inv
-
-
-@njit(cache=True)
-def predict_bodies(bd, dt, t_new):
-    """Move prescribed bodies to their pose at t_new; half kick and drift dynamic ones.
-
-    Dynamic bodies are left with the predicted velocity vⁿ + Δt aⁿ (as the fluid).
-    """
-    dim = bd.pos.shape[1]
-    for k in range(bd.mode.shape[0]):
-        if bd.mode[k] == BODY_PRESCRIBED:
-            i, w, inv = table_state(bd, k, t_new)
-            for d in range(dim):
-                bd.pos[k, d] = bd.tab_x[i, d] + w * (bd.tab_x[i + 1, d] - bd.tab_x[i, d])
-                bd.vel[k, d] = bd.tab_v[i, d] + w * (bd.tab_v[i + 1, d] - bd.tab_v[i, d])
-                bd.acc[k, d] = (bd.tab_v[i + 1, d] - bd.tab_v[i, d]) * inv
-            bd.angle[k] = bd.tab_angle[i] + w * (bd.tab_angle[i + 1] - bd.tab_angle[i])
-            bd.omega[k] = bd.tab_omega[i] + w * (bd.tab_omega[i + 1] - bd.tab_omega[i])
-            bd.alpha[k] = (bd.tab_omega[i + 1] - bd.tab_omega[i]) * inv
-        elif bd.mode[k] == BODY_DYNAMIC:
-            for d in range(dim):
-                vh = bd.vel[k, d] + 0.5 * dt * bd.acc[k, d]
-                bd.vel_half[k, d] = vh
-                bd.pos[k, d] += dt * vh
-                bd.vel[k, d] += dt * bd.acc[k, d]
-            oh = bd.omega[k] + 0.5 * dt * bd.alpha[k]
-            bd.omega_half[k] = oh
-            bd.angle[k] += dt * oh
-            bd.omega[k] += dt * bd.alpha[k]
-
-
-@njit(cache=True)
-def body_accelerations(bd, g):
-    """a = F/m (+ gravity) and α = M/I of dynamic bodies, zero on locked DOFs."""
-    dim = bd.pos.shape[1]
-    for k in range(bd.mode.shape[0]):
-        if bd.mode[k] != BODY_DYNAMIC:
-            continue
-        for d in range(dim):
-            a = bd.force[k, d] / bd.mass[k]
-            if d == dim - 1:
-                a -= g * bd.gravity[k]
-            bd.acc[k, d] = bd.free[k, d] * a
-        bd.alpha[k] = bd.free[k, dim] * bd.moment[k] / bd.inertia[k]
-
-
-@njit(cache=True)
-def correct_bodies(bd, dt, g):
-    """Second half kick of dynamic bodies with the new hydrodynamic load."""
-    body_accelerations(bd, g)
-    dim = bd.pos.shape[1]
-    for k in range(bd.mode.shape[0]):
-        if bd.mode[k] == BODY_DYNAMIC:
-            for d in range(dim):
-                bd.vel[k, d] = bd.vel_half[k, d] + 0.5 * dt * bd.acc[k, d]
-            bd.omega[k] = bd.omega_half[k] + 0.5 * dt * bd.alpha[k]
-
-
-@njit(cache=True, parallel=True)
-def place_body_particles(bpos, bvel, bacc, body, local, bd):
-    """Rigid-body kinematics of body particles: x = X + R l, v = V + ω × r, a = A + α × r − ω² r."""
-    dim = bpos.shape[1]
-    iz = dim - 1
-    for w in prange(bpos.shape[0]):
-        k = body[w]
-        if k < 0:
-            continue
-        rx, rz = rotate_xz(local[w, 0], local[w, iz], bd.angle[k])
-        om = bd.omega[k]
-        al = bd.alpha[k]
-        bpos[w, 0] = bd.pos[k, 0] + rx
-        bpos[w, iz] = bd.pos[k, iz] + rz
-        bvel[w, 0] = bd.vel[k, 0] - om * rz
-        bvel[w, iz] = bd.vel[k, iz] + om * rx
-        bacc[w, 0] = bd.acc[k, 0] - al * rz - om * om * rx
-        bacc[w, iz] = bd.acc[k, iz] + al * rx - om * om * rz
-        if dim == 3:
-            bpos[w, 1] = bd.pos[k, 1] + local[w, 1]
-            bvel[w, 1] = bd.vel[k, 1]
-            bacc[w, 1] = bd.acc[k, 1]
-
-
-@njit(cache=True)
-def body_loads(b, bd):
-    """Sum the boundary-particle forces into body force (N) and pitch moment (N·m).
-
-    Serial and in particle order, so the totals are deterministic.
-    """
-    dim = b.pos.shape[1]
-    iz = dim - 1
-    bd.force[:] = 0.0
-    bd.moment[:] = 0.0
-    for w in range(b.pos.shape[0]):
-        k = b.body[w]
-        if k < 0:
-            continue
-        for d in range(dim):
-            bd.force[k, d] += b.force[w, d]
-        rx = b.pos[w, 0] - bd.pos[k, 0]
-        rz = b.pos[w, iz] - bd.pos[k, iz]
-        bd.moment[k] += rx * b.force[w, iz] - rz * b.force[w, 0]
-
-
 @njit(cache=True)
 def evaluate_loads(f, b, bd, grid, prm):
     """Forces on every boundary particle, then the body totals."""
@@ -356,36 +199,13 @@ def evaluate_loads(f, b, bd, grid, prm):
 
 
 @njit(cache=True)
-def step_status(n_bad, n_band, n_out, n_in, n_fast, ek, supplied, prm):
-    """Map the per-step failure counts to a status code (first failing criterion).
-
-    Energy: the fluid's kinetic energy ek may not exceed prm.energy_ratio × the energy
-    supplied to it (:func:`energy_supplied`) + prm.energy_floor: SPH with artificial
-    viscosity only dissipates, so kinetic energy from nowhere is a numerical blow-up.
-    """
-    if n_bad > 0:
-        return STATUS_NONFINITE
-    if n_out > 0:
-        return STATUS_LEFT_DOMAIN
-    if n_in > 0:
-        return STATUS_PENETRATION
-    if n_fast > 0:
-        return STATUS_SPEED
-    if ek > prm.energy_ratio * supplied + prm.energy_floor:
-        return STATUS_ENERGY
-    if n_band > 0:
-        return STATUS_DENSITY_BAND
-    return STATUS_OK
-
-
-@njit(cache=True)
 def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
     """Integrate from time t to exactly t_end (s) or for max_steps steps.
 
     The step is: fluid predictor → body poses (if any move) → neighbours, EOS,
     walls, pair forces → body loads (every step for dynamic bodies, on the last
-    step for recording) → fluid and body correctors → periodic Shepard filter
-    (correction "shepard") → checks.  The last step is
+    step for recording) → fluid and body correctors → the correction's periodic step
+    (:func:`~.corrections.periodic_correction`) → checks.  The last step is
     shortened to land on t_end, so samples are taken at exact times (no
     interpolation).  Returns (t, steps, status, dt).
     """
@@ -416,9 +236,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
         bd.work_in[0] += pw * dt
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
-        if prm.shepard_every > 0 and (step0 + steps + 1) % prm.shepard_every == 0:
-            shepard_density(f.pos, f.rho, f.mass, b.pos, b.rho, b.vol, grid, prm, scratch.sca)
-            f.rho[:] = scratch.sca
+        periodic_correction(f, b, grid, prm, scratch, step0 + steps + 1)
         t = t_end if last else t + dt
         steps += 1
         status = step_status(n_bad, n_band, n_out, n_in, n_fast, ek,

@@ -1,4 +1,4 @@
-"""Cell-linked-list neighbour search with a counting sort, and a brute-force twin.
+"""Cell-linked-list neighbour search: cell numbers, a parallel counting sort, traversal.
 
 Cells are cubes of edge 2h/rc (rc = ``reach``, cells per kernel support) on a
 fixed box, numbered x-fastest (c = ix + nx iz in 2D, c = ix + nx (iy + ny iz)
@@ -6,6 +6,14 @@ in 3D), so that the 2rc+1 cells ix−rc..ix+rc of one row are contiguous in the
 sorted order and a particle's candidates are 2rc+1 (2D) or (2rc+1)² (3D)
 contiguous index ranges.  rc = 2 cuts the candidates tested per particle by
 about a third against rc = 1 (window 5h × 5h instead of 6h × 6h).
+
+Traversal, the same in every kernel::
+
+    cx, y_lo, y_hi, z_lo, z_hi = cell_window(x0, x1, x2, dim, lo, inv_cell, dims, rc)
+    for iz in range(z_lo, z_hi):
+        for iy in range(y_lo, y_hi):
+            a, b = row_span(start, dims, rc, cx, window_row(iy, iz, dim, dims))
+            for k in range(a, b):   # sorted indices of the candidates in this cell row
 """
 
 import numpy as np
@@ -49,6 +57,21 @@ def cell_window(x0, x1, x2, dim, lo, inv_cell, dims, rc):
     c2 = cell_coordinate(x2, lo[2], inv_cell, dims[2])
     return (cx, max(c1 - rc, 0), min(c1 + rc + 1, dims[1]), max(c2 - rc, 0),
             min(c2 + rc + 1, dims[2]))
+
+
+@njit(cache=True, inline="always")
+def window_row(iy, iz, dim, dims):
+    """Cell-row number of window row (iy, iz): iz in 2D, iy + ny iz in 3D."""
+    if dim == 2:
+        return iz
+    return iy + dims[1] * iz
+
+
+@njit(cache=True, inline="always")
+def row_span(start, dims, rc, cx, row):
+    """Sorted-index range [a, b) of the cells cx − rc … cx + rc of cell row ``row``."""
+    nx = dims[0]
+    return start[row * nx + max(cx - rc, 0)], start[row * nx + min(cx + rc, nx - 1) + 1]
 
 
 @njit(cache=True, parallel=True)
@@ -108,124 +131,6 @@ def build_cell_list(pos, lo, inv_cell, dims, cell, start, fill, order, nblocks):
     """Assign cells and counting-sort ``pos`` into (start, order) with ``nblocks`` blocks."""
     assign_cells(pos, lo, inv_cell, dims, cell)
     counting_sort(cell, start, fill, order, nblocks)
-
-
-@njit(cache=True)
-def row_range(start, dims, rc, cx, row):
-    """Sorted-index range [a, b) of cells cx−rc..cx+rc in cell row ``row``."""
-    nx = dims[0]
-    a = start[row * nx + max(cx - rc, 0)]
-    b = start[row * nx + min(cx + rc, nx - 1) + 1]
-    return a, b
-
-
-@njit(cache=True)
-def neighbour_rows(x, lo, inv_cell, dims, rc, rows):
-    """Fill ``rows`` with the cell rows around point ``x``; return (cx, count).
-
-    A row is the linear number of its first cell divided by nx.  2D: up to 3
-    rows (z), 3D: up to 9 rows (y, z).
-    """
-    dim = x.shape[0]
-    cx = cell_coordinate(x[0], lo[0], inv_cell, dims[0])
-    count = 0
-    if dim == 2:
-        cz = cell_coordinate(x[1], lo[1], inv_cell, dims[1])
-        for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[1])):
-            rows[count] = iz
-            count += 1
-    else:
-        cy = cell_coordinate(x[1], lo[1], inv_cell, dims[1])
-        cz = cell_coordinate(x[2], lo[2], inv_cell, dims[2])
-        for iz in range(max(cz - rc, 0), min(cz + rc + 1, dims[2])):
-            for iy in range(max(cy - rc, 0), min(cy + rc + 1, dims[1])):
-                rows[count] = iy + dims[1] * iz
-                count += 1
-    return cx, count
-
-
-@njit(cache=True)
-def count_pairs_cell_list(pos, radius, lo, inv_cell, dims, rc, start, order, out_count):
-    """Number of neighbours j != i with |r_ij| < radius via the cell list."""
-    rows = np.empty((2 * rc + 1) ** 2, np.int64)
-    r2max = radius * radius
-    dim = pos.shape[1]
-    for i in range(pos.shape[0]):
-        cx, nrows = neighbour_rows(pos[i], lo, inv_cell, dims, rc, rows)
-        k = 0
-        for r in range(nrows):
-            a, b = row_range(start, dims, rc, cx, rows[r])
-            for kk in range(a, b):
-                j = order[kk]
-                if j == i:
-                    continue
-                r2 = 0.0
-                for d in range(dim):
-                    dx = pos[i, d] - pos[j, d]
-                    r2 += dx * dx
-                if r2 < r2max:
-                    k += 1
-        out_count[i] = k
-
-
-@njit(cache=True)
-def neighbour_pairs_cell_list(pos, radius, lo, inv_cell, dims, rc, start, order):
-    """All ordered pairs (i, j), i != j, |r_ij| < radius, found via the cell list."""
-    n = pos.shape[0]
-    counts = np.zeros(n, np.int64)
-    count_pairs_cell_list(pos, radius, lo, inv_cell, dims, rc, start, order, counts)
-    out = np.empty((counts.sum(), 2), np.int64)
-    rows = np.empty((2 * rc + 1) ** 2, np.int64)
-    r2max = radius * radius
-    dim = pos.shape[1]
-    m = 0
-    for i in range(n):
-        cx, nrows = neighbour_rows(pos[i], lo, inv_cell, dims, rc, rows)
-        for r in range(nrows):
-            a, b = row_range(start, dims, rc, cx, rows[r])
-            for kk in range(a, b):
-                j = order[kk]
-                if j == i:
-                    continue
-                r2 = 0.0
-                for d in range(dim):
-                    dx = pos[i, d] - pos[j, d]
-                    r2 += dx * dx
-                if r2 < r2max:
-                    out[m, 0] = i
-                    out[m, 1] = j
-                    m += 1
-    return out
-
-
-@njit(cache=True)
-def _within(pos, i, j, r2max):
-    r2 = 0.0
-    for d in range(pos.shape[1]):
-        dx = pos[i, d] - pos[j, d]
-        r2 += dx * dx
-    return r2 < r2max
-
-
-@njit(cache=True)
-def neighbour_pairs_brute_force(pos, radius):
-    """All ordered pairs (i, j), i != j, |r_ij| < radius, by the O(N²) search (test twin)."""
-    n = pos.shape[0]
-    r2max = radius * radius
-    m = 0
-    for i in range(n):
-        for j in range(n):
-            if j != i and _within(pos, i, j, r2max):
-                m += 1
-    out = np.empty((m, 2), np.int64)
-    m = 0
-    for i in range(n):
-        for j in range(n):
-            if j != i and _within(pos, i, j, r2max):
-                out[m, 0] = i
-                out[m, 1] = j
-                m += 1
-    return out
 
 
 @njit(cache=True, parallel=True)

@@ -1,0 +1,142 @@
+"""Pressure corrections: the paper's Shepard re-initialisation and Rusanov flux, and δ-SPH.
+
+Each correction is one CORRECTION_* code of :data:`sphstudy.state.CORRECTIONS`; the
+active one is ``prm.correction`` with its ``prm.correction_*`` settings.  It acts through two
+hooks, so the pair loops and the time loop never name a correction:
+
+* a density-diffusion term in the continuity equation, summed pair by pair
+  (:func:`diffusion_active`, :func:`diffusion_pair`) and scaled once per particle
+  (:func:`diffusion_rate`): ``rusanov``, ``delta``;
+* a periodic re-initialisation after a step (:func:`periodic_correction`): ``shepard``.
+
+A new correction adds its code to the table and its branch here.
+"""
+
+import math
+
+from numba import njit, prange
+
+from ..state import CORRECTION_DELTA, CORRECTION_RUSANOV, CORRECTION_SHEPARD
+from .neighbors import cell_window, row_span, window_row
+from .smoothing import wendland_c2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def delta_diffusion(f, rz, rho_i, rho_j, m_j, prm):
+    """One pair's share of the δ-SPH density diffusion (Molteni & Colagrossi 2009, with
+    the hydrostatic part removed as Fourtakas et al. 2019):
+
+    dρ_i/dt += δ h c0 Σ_j ψ_ij · ∇_i W_ij V_j,  ψ_ij = 2 (ρ_j − ρ_i − ρ^H_ji) r_ji / |r_ij|²,
+    ρ^H_ji = ρ0 g (z_i − z_j) / c0² (linearised hydrostatic density difference).  With
+    ∇_i W_ij = F r_ij and V_j ≈ m_j / ρ_i this is (2 δ h c0 / ρ_i) Σ_j F m_j (ρ_i − ρ_j +
+    ρ0 g r_z / c0²); this function returns the summand F m_j (…) (kg²/m^(dim+3)), the
+    caller applies 2 δ h c0 / ρ_i once per particle.  rz = z_i − z_j (m).
+    """
+    return f * m_j * (rho_i - rho_j + prm.correction_hydro * rz)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def rusanov_diffusion(f, r2, rz, p_i, p_j, m_j, prm):
+    """One pair's share of the Rusanov (acoustic Riemann, GPH) density flux.
+
+    The acoustic solution of the pair (paper eq. 5) moves the continuity velocity
+    by u* − ū = (p_i − p_j)/(Z_i + Z_j) along r_ij (Z = ρ c), so eq. 4 gains
+    2 ε Σ_j m_j F |r_ij| (p_i − p_j)/(Z_i + Z_j) ≈ (ε / Z_i) Σ_j m_j F |r_ij| (p_i − p_j),
+    the form of eq. 6 without its Courant linearisation (no Δt, no χ).  Returns the
+    summand m_j F |r| (p_i − p_j + ρ0 g r_z): as for δ-SPH (Fourtakas et al. 2019) the
+    hydrostatic jump is removed, else the flux drives a still tank away from hydrostatic
+    balance.  The caller applies ε / Z_i once per particle.  The velocity part of the
+    solution (p*, "similar to artificial viscosity") is left to the Monaghan term, which
+    it would otherwise duplicate with an effective α of order 1.
+    """
+    return m_j * f * math.sqrt(r2) * (p_i - p_j + prm.rho0 * prm.g * rz)
+
+
+@njit(cache=True, inline="always")
+def diffusion_active(prm, wall_pass):
+    """Whether the correction adds a pair term to the continuity equation in this pass.
+
+    δ-SPH diffuses between fluid particles only (a wall's extrapolated density is not a
+    fluid state to diffuse towards); the Rusanov flux acts across walls too.
+    """
+    if prm.correction == CORRECTION_RUSANOV:
+        return True
+    return prm.correction == CORRECTION_DELTA and not wall_pass
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def diffusion_pair(f, r2, rz, rho_i, rho_j, p_i, pr_j, m_j, prm):
+    """The pair summand of the active diffusion term (see the two functions above).
+
+    f: kernel gradient factor F; r2 = |r_ij|² (m²); rz = z_i − z_j (m); p_i (Pa) and
+    pr_j = p_j/ρ_j² of the neighbour's packed row; m_j (kg, kg/m in 2D).
+    """
+    if prm.correction == CORRECTION_RUSANOV:
+        return rusanov_diffusion(f, r2, rz, p_i, pr_j * rho_j * rho_j, m_j, prm)
+    return delta_diffusion(f, rz, rho_i, rho_j, m_j, prm)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def diffusion_rate(prm, total, rho_i, cs_i):
+    """dρ_i/dt (kg/m³/s) of the summed pair terms ``total``: ε/(ρ_i c_i) × Σ (Rusanov) or
+    2 δ h c0 / ρ_i × Σ (δ-SPH)."""
+    if prm.correction == CORRECTION_RUSANOV:
+        return prm.correction_strength / (rho_i * cs_i) * total
+    return 2.0 * prm.correction_strength / rho_i * total
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, out_rho):
+    """Shepard density re-initialisation (paper eq. 3), kg/m³:
+
+    ρ̃_i = Σ_j m_j W_ij / Σ_j (m_j / ρ_j) W_ij over fluid particles j (self included)
+    and wall/body particles (their extrapolated ρ_w, m_w = ρ_w V_w), so that a wall
+    does not cut the support.  Particles whose support is cut by the free surface
+    (Σ_j V_j W_ij < 0.95, against ≈ 1 inside) keep their density: there the
+    normalised average of a density gradient would shift towards the interior.
+    out_rho is indexed by particle; the cell lists must match the positions.
+    """
+    dim = pos.shape[1]
+    support2 = 4.0 * prm.h * prm.h
+    for k in prange(pos.shape[0]):
+        i = grid.f_order[k]
+        x2 = pos[i, 2] if dim == 3 else 0.0
+        cx, y_lo, y_hi, z_lo, z_hi = cell_window(pos[i, 0], pos[i, 1], x2, dim, grid.lo,
+                                                 grid.inv_cell, grid.dims, grid.reach)
+        s = 0.0
+        sv = 0.0
+        for iz in range(z_lo, z_hi):
+            for iy in range(y_lo, y_hi):
+                row = window_row(iy, iz, dim, grid.dims)
+                a, e = row_span(grid.f_start, grid.dims, grid.reach, cx, row)
+                for kk in range(a, e):
+                    j = grid.f_order[kk]
+                    r2 = 0.0
+                    for d in range(dim):
+                        dd = pos[i, d] - pos[j, d]
+                        r2 += dd * dd
+                    if r2 < support2:
+                        w = wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d) * mass[j]
+                        s += w
+                        sv += w / rho[j]
+                a, e = row_span(grid.b_start, grid.dims, grid.reach, cx, row)
+                for kk in range(a, e):
+                    j = grid.b_order[kk]
+                    r2 = 0.0
+                    for d in range(dim):
+                        dd = pos[i, d] - bpos[j, d]
+                        r2 += dd * dd
+                    if r2 < support2:
+                        w = wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d) * bvol[j]
+                        s += w * brho[j]
+                        sv += w
+        out_rho[i] = s / sv if sv >= 0.95 else rho[i]
+
+
+@njit(cache=True)
+def periodic_correction(f, b, grid, prm, scratch, step):
+    """Apply the correction's periodic re-initialisation after step number ``step``
+    (counted from 1): Shepard every ``prm.correction_every`` steps, nothing otherwise."""
+    if prm.correction == CORRECTION_SHEPARD and step % prm.correction_every == 0:
+        shepard_density(f.pos, f.rho, f.mass, b.pos, b.rho, b.vol, grid, prm, scratch.sca)
+        f.rho[:] = scratch.sca

@@ -1,0 +1,66 @@
+"""Pair terms of weakly compressible SPH (Monaghan 1994, 2005; paper eq. 1) and the
+packed neighbour rows they read.
+
+  dρ_i/dt = Σ_j m_j v_ij · ∇_i W_ij                              (continuity)
+  dv_i/dt = −Σ_j m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij) ∇_i W_ij + g  (momentum)
+  Π_ij = (−α c̄ μ_ij + β μ_ij²)/ρ̄ if v_ij·r_ij < 0 else 0,
+  μ_ij = h v_ij·r_ij / (r_ij² + η²), η² = 0.01 h²              (Monaghan & Gingold 1983)
+
+Memory layout: every evaluation first packs what a neighbour contributes into
+one row per particle, in cell order (``packed[k]`` for sorted index k): columns
+[0, dim) position, [dim, 2 dim) velocity, then ρ, p/ρ², c, m at 2 dim + PACK_*
+(:mod:`sphstudy.state`).  The pair loops then stream through contiguous rows
+without indirection; each particle writes only its own outputs.
+"""
+
+import math
+
+from numba import njit, prange
+
+from ..state import PACK_C, PACK_M, PACK_PR, PACK_RHO
+from .eos import tait_pressure
+from .smoothing import wendland_c2_gradient_factor
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
+    """EOS for every fluid particle, then its packed row in cell order.
+
+    out_p (Pa) and out_cs (m/s) are indexed by particle; packed by sorted index.
+    """
+    dim = pos.shape[1]
+    for k in prange(order.shape[0]):
+        i = order[k]
+        p, c = tait_pressure(rho[i], prm)
+        out_p[i] = p
+        out_cs[i] = c
+        for d in range(dim):
+            packed[k, d] = pos[i, d]
+            packed[k, dim + d] = vel[i, d]
+        packed[k, 2 * dim + PACK_RHO] = rho[i]
+        packed[k, 2 * dim + PACK_PR] = p / (rho[i] * rho[i])
+        packed[k, 2 * dim + PACK_C] = c
+        packed[k, 2 * dim + PACK_M] = mass[i]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, alpha, prm):
+    """Scalar pair terms for one neighbour, independent of the dimension.
+
+    ``alpha`` is the artificial-viscosity α of the pair: prm.alpha between fluid
+    particles, prm.alpha_wall between fluid and wall particles.
+
+    Returns (cm, dc, mu, F): dv_i/dt += cm r_ij (cm = −m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij) F),
+    dρ_i/dt += dc (= m_j F v_ij·r_ij), |μ_ij| (m/s) for the viscous time step, and the
+    Wendland C2 gradient factor F itself.
+    """
+    r = math.sqrt(r2)
+    f = wendland_c2_gradient_factor(r, prm.h, prm.alpha_d)
+    visc = 0.0
+    mu = 0.0
+    if vr < 0.0:
+        mu = prm.h * vr / (r2 + prm.eta2)
+        visc = (-alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
+    dc = m_j * f * vr
+    cm = -m_j * (pr_i + pr_j + visc) * f
+    return cm, dc, -mu, f

@@ -1,0 +1,191 @@
+"""Rates of the fluid: dv/dt and dρ/dt of every fluid particle, summed over its fluid and
+wall/body neighbours (the pair terms of :mod:`.pairs`, the wall side of :mod:`.walls`,
+the correction's diffusion term of :mod:`.corrections`), with gravity along −z.
+
+The 2D and 3D sums are deliberate twins: written out per dimension, the pair loop keeps
+its coordinates in registers, which the dimension-generic loops elsewhere do not.
+"""
+
+import math
+
+from numba import njit, prange
+
+from ..state import CORRECTION_NONE, PACK_C, PACK_M, PACK_PR, PACK_RHO
+from .corrections import diffusion_active, diffusion_pair, diffusion_rate
+from .neighbors import cell_window, row_span, window_row
+from .pairs import pair_momentum_continuity
+from .smoothing import wendland_c2
+from .walls import wall_side_pr
+
+# packed-row columns of the scalars in 2D (2 dim = 4) and 3D (2 dim = 6)
+R2, P2, C2, M2 = 4 + PACK_RHO, 4 + PACK_PR, 4 + PACK_C, 4 + PACK_M
+R3, P3, C3, M3 = 6 + PACK_RHO, 6 + PACK_PR, 6 + PACK_C, 6 + PACK_M
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims, alpha,
+                 prm, wall_pass):
+    """Σ over the neighbours of a point among one packed particle set (2D).
+
+    ``window`` is the point's :func:`~.neighbors.cell_window`.  Returns (ax, az, dρ, μmax,
+    Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1, W/kg; the last two (V_j = m_j/ρ_j:
+    the penetration check; a_ij · v_j: the power per unit fluid mass of the wall
+    particles' forces, zero for fixed walls) are only formed when ``wall_pass``.
+    """
+    support2 = 4.0 * prm.h * prm.h
+    diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
+    cx, y_lo, y_hi, z_lo, z_hi = window
+    ax = 0.0
+    az = 0.0
+    dr = 0.0
+    cd = 0.0
+    p_i = pr_i * rho_i * rho_i
+    mumax = 0.0
+    vw = 0.0
+    pw = 0.0
+    for iz in range(z_lo, z_hi):
+        for iy in range(y_lo, y_hi):
+            a, b = row_span(start, dims, rc, cx, window_row(iy, iz, 2, dims))
+            for j in range(a, b):
+                rx = xi - pk[j, 0]
+                rz = zi - pk[j, 1]
+                r2 = rx * rx + rz * rz
+                if r2 < support2:
+                    vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
+                    cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R2], pr_i,
+                                                              pk[j, P2], cs_i, pk[j, C2],
+                                                              pk[j, M2], alpha, prm)
+                    ax += cm * rx
+                    az += cm * rz
+                    dr += dc
+                    if diffuse:
+                        cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i,
+                                             pk[j, P2], pk[j, M2], prm)
+                    if wall_pass:
+                        vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), prm.h,
+                                                                  prm.alpha_d)
+                        pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
+                    mumax = max(mumax, mu)
+    if diffuse:
+        dr += diffusion_rate(prm, cd, rho_i, cs_i)
+    return ax, az, dr, mumax, vw, pw
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims,
+                 alpha, prm, wall_pass):
+    """Σ over the neighbours of a point among one packed particle set (3D).
+
+    Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) as :func:`_sum_rows_2d`.
+    """
+    support2 = 4.0 * prm.h * prm.h
+    diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
+    cx, y_lo, y_hi, z_lo, z_hi = window
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    dr = 0.0
+    cd = 0.0
+    p_i = pr_i * rho_i * rho_i
+    mumax = 0.0
+    vw = 0.0
+    pw = 0.0
+    for iz in range(z_lo, z_hi):
+        for iy in range(y_lo, y_hi):
+            a, b = row_span(start, dims, rc, cx, window_row(iy, iz, 3, dims))
+            for j in range(a, b):
+                rx = xi - pk[j, 0]
+                ry = yi - pk[j, 1]
+                rz = zi - pk[j, 2]
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 < support2:
+                    vr = (vxi - pk[j, 3]) * rx + (vyi - pk[j, 4]) * ry + (vzi - pk[j, 5]) * rz
+                    cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R3], pr_i,
+                                                              pk[j, P3], cs_i, pk[j, C3],
+                                                              pk[j, M3], alpha, prm)
+                    ax += cm * rx
+                    ay += cm * ry
+                    az += cm * rz
+                    dr += dc
+                    if diffuse:
+                        cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R3], p_i,
+                                             pk[j, P3], pk[j, M3], prm)
+                    if wall_pass:
+                        vw += pk[j, M3] / pk[j, R3] * wendland_c2(math.sqrt(r2), prm.h,
+                                                                  prm.alpha_d)
+                        pw += cm * (rx * pk[j, 3] + ry * pk[j, 4] + rz * pk[j, 5])
+                    mumax = max(mumax, mu)
+    if diffuse:
+        dr += diffusion_rate(prm, cd, rho_i, cs_i)
+    return ax, ay, az, dr, mumax, vw, pw
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power):
+    """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
+    wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check) and
+    wall_power = Σ_b a_ib · v_b (W/kg), the power of the moving walls' forces on the
+    particle per unit mass (energy check).
+
+    fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
+    particle (grid.f_order) and passed separately: numba's prange does not
+    write through NamedTuple attributes.
+    """
+    dims = grid.dims
+    rc = grid.reach
+    for k in prange(fpk.shape[0]):
+        i = grid.f_order[k]
+        xi = fpk[k, 0]
+        zi = fpk[k, 1]
+        vxi = fpk[k, 2]
+        vzi = fpk[k, 3]
+        rho_i = fpk[k, R2]
+        pr_i = fpk[k, P2]
+        cs_i = fpk[k, C2]
+        window = cell_window(xi, zi, 0.0, 2, grid.lo, grid.inv_cell, dims, rc)
+        ax, az, dr, mu, _, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
+                                            grid.f_start, window, rc, dims, prm.alpha, prm,
+                                            False)
+        prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
+        bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
+                                                grid.b_start, window, rc, dims,
+                                                prm.alpha_wall, prm, True)
+        acc[i, 0] = ax + bx
+        acc[i, 1] = az + bz - prm.g
+        drho[i] = dr + bdr
+        mu_out[i] = max(mu, bmu)
+        wall_sum[i] = vw
+        wall_power[i] = pw
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power):
+    """As :func:`fluid_rates_2d` in 3D."""
+    dims = grid.dims
+    rc = grid.reach
+    for k in prange(fpk.shape[0]):
+        i = grid.f_order[k]
+        xi = fpk[k, 0]
+        yi = fpk[k, 1]
+        zi = fpk[k, 2]
+        vxi = fpk[k, 3]
+        vyi = fpk[k, 4]
+        vzi = fpk[k, 5]
+        rho_i = fpk[k, R3]
+        pr_i = fpk[k, P3]
+        cs_i = fpk[k, C3]
+        window = cell_window(xi, yi, zi, 3, grid.lo, grid.inv_cell, dims, rc)
+        ax, ay, az, dr, mu, _, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i,
+                                                fpk, grid.f_start, window, rc, dims,
+                                                prm.alpha, prm, False)
+        prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
+        bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
+                                                    cs_i, bpk, grid.b_start, window, rc, dims,
+                                                    prm.alpha_wall, prm, True)
+        acc[i, 0] = ax + bx
+        acc[i, 1] = ay + by
+        acc[i, 2] = az + bz - prm.g
+        drho[i] = dr + bdr
+        mu_out[i] = max(mu, bmu)
+        wall_sum[i] = vw
+        wall_power[i] = pw

@@ -1,0 +1,160 @@
+"""Walls and bodies as boundary particles: the generalised wall boundary of Adami, Hu &
+Adams (2012) and the hydrodynamic force on every boundary particle.
+
+Wall state (Adami et al. 2012, eq. 27):
+  p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,
+  ρ_w from the inverse EOS, wall velocity = velocity of the wall material.
+Wall pressures (and the fluid pressure seen by a wall) are floored at p_wall_min, so
+that walls never attract fluid.
+"""
+
+import math
+
+from numba import njit, prange
+
+from ..state import PACK_C, PACK_M, PACK_PR, PACK_RHO
+from .eos import tait_density, tait_pressure
+from .neighbors import cell_window, row_span, window_row
+from .pairs import pair_momentum_continuity
+from .smoothing import wendland_c2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def wall_side_pr(p_i, rho_i, prm):
+    """p_i/ρ_i² used against wall particles, with p_i floored at prm.p_wall_min (Pa).
+
+    A wall cannot pull fluid: tensile particle noise next to a wall would
+    otherwise suck particles into it.
+    """
+    return max(p_i, prm.p_wall_min) / (rho_i * rho_i)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _wall_sums(x, fpk, grid, prm):
+    """Σ_f W_wf, Σ_f p_f W_wf and Σ_f ρ_f r_wf W_wf (3 components, unused ones 0) at point x."""
+    dim = x.shape[0]
+    support2 = 4.0 * prm.h * prm.h
+    x2 = x[2] if dim == 3 else 0.0
+    cx, y_lo, y_hi, z_lo, z_hi = cell_window(x[0], x[1], x2, dim, grid.lo, grid.inv_cell,
+                                             grid.dims, grid.reach)
+    irho = 2 * dim + PACK_RHO
+    ipr = 2 * dim + PACK_PR
+    sw = 0.0
+    spw = 0.0
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    for iz in range(z_lo, z_hi):
+        for iy in range(y_lo, y_hi):
+            a, e = row_span(grid.f_start, grid.dims, grid.reach, cx,
+                            window_row(iy, iz, dim, grid.dims))
+            for j in range(a, e):
+                r0 = x[0] - fpk[j, 0]
+                r1 = x[1] - fpk[j, 1]
+                r2 = 0.0
+                if dim == 3:
+                    r2 = x[2] - fpk[j, 2]
+                rr = r0 * r0 + r1 * r1 + r2 * r2
+                if rr < support2:
+                    wk = wendland_c2(math.sqrt(rr), prm.h, prm.alpha_d)
+                    rho = fpk[j, irho]
+                    sw += wk
+                    spw += fpk[j, ipr] * rho * rho * wk
+                    rw = rho * wk
+                    s0 += rw * r0
+                    s1 += rw * r1
+                    s2 += rw * r2
+    return sw, spw, s0, s1, s2
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, out_p, out_rho, out_wet, bpk):
+    """Adami et al. (2012) eq. 27 wall pressure p_w (Pa) and ρ_w (kg/m³), then packed wall rows.
+
+    A wall particle with no fluid in its support gets p_w = p0, ρ_w = ρ0; p_w is
+    floored at prm.p_wall_min (walls carry no tension).  Loops over walls in
+    cell order: out_p, out_rho and out_wet (1 where fluid is within 2h, else 0)
+    are indexed by particle, bpk by sorted index.
+    """
+    dim = bpos.shape[1]
+    for kb in prange(b_order.shape[0]):
+        w = b_order[kb]
+        sw, spw, s0, s1, s2 = _wall_sums(bpos[w], fpk, grid, prm)
+        if sw > 0.0:
+            # (g − a_w)·Σ ρ r W with g = (0, …, −g)
+            if dim == 2:
+                gdot = -bacc[w, 0] * s0 + (-prm.g - bacc[w, 1]) * s1
+            else:
+                gdot = -bacc[w, 0] * s0 - bacc[w, 1] * s1 + (-prm.g - bacc[w, 2]) * s2
+            p = max((spw + gdot) / sw, prm.p_wall_min)
+        else:
+            p = prm.p0
+        rho = tait_density(p, prm)
+        _, c = tait_pressure(rho, prm)
+        out_p[w] = p
+        out_rho[w] = rho
+        out_wet[w] = 1.0 if sw > 0.0 else 0.0
+        for d in range(dim):
+            bpk[kb, d] = bpos[w, d]
+            bpk[kb, dim + d] = bvel[w, d]
+        bpk[kb, 2 * dim + PACK_RHO] = rho
+        bpk[kb, 2 * dim + PACK_PR] = p / (rho * rho)
+        bpk[kb, 2 * dim + PACK_C] = c
+        bpk[kb, 2 * dim + PACK_M] = rho * bvol[w]
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
+    """Hydrodynamic force (N, N/m in 2D) on every boundary particle from its fluid neighbours.
+
+    f_w = Σ_f −m_f cm_fw r_fw with the same pair term cm as the fluid's
+    momentum equation (fluid argument first), so the loads on walls and bodies
+    are exactly the reaction of what the fluid feels.  out_force is indexed by
+    particle.
+    """
+    dim = grid.lo.shape[0]
+    support2 = 4.0 * prm.h * prm.h
+    irho = 2 * dim + PACK_RHO
+    ipr = 2 * dim + PACK_PR
+    ic = 2 * dim + PACK_C
+    im = 2 * dim + PACK_M
+    for kb in prange(bpk.shape[0]):
+        w = b_order[kb]
+        x0 = bpk[kb, 0]
+        x1 = bpk[kb, 1]
+        x2 = bpk[kb, 2] if dim == 3 else 0.0
+        cx, y_lo, y_hi, z_lo, z_hi = cell_window(x0, x1, x2, dim, grid.lo, grid.inv_cell,
+                                                 grid.dims, grid.reach)
+        rho_w = bpk[kb, irho]
+        pr_w = bpk[kb, ipr]
+        cs_w = bpk[kb, ic]
+        m_w = bpk[kb, im]
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        for iz in range(z_lo, z_hi):
+            for iy in range(y_lo, y_hi):
+                a, e = row_span(grid.f_start, grid.dims, grid.reach, cx,
+                                window_row(iy, iz, dim, grid.dims))
+                for j in range(a, e):
+                    r0 = fpk[j, 0] - x0
+                    r1 = fpk[j, 1] - x1
+                    r2 = fpk[j, 2] - x2 if dim == 3 else 0.0
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr < support2:
+                        vr = (fpk[j, dim] - bpk[kb, dim]) * r0 + (fpk[j, dim + 1] - bpk[kb, dim + 1]) * r1
+                        if dim == 3:
+                            vr += (fpk[j, dim + 2] - bpk[kb, dim + 2]) * r2
+                        rho_f = fpk[j, irho]
+                        prw = wall_side_pr(fpk[j, ipr] * rho_f * rho_f, rho_f, prm)
+                        cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
+                                                               fpk[j, ic], cs_w, m_w,
+                                                               prm.alpha_wall, prm)
+                        s = -fpk[j, im] * cm
+                        f0 += s * r0
+                        f1 += s * r1
+                        f2 += s * r2
+        out_force[w, 0] = f0
+        out_force[w, 1] = f1
+        if dim == 3:
+            out_force[w, 2] = f2
