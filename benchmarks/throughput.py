@@ -43,7 +43,7 @@ BASE = {"column_width": 1.0, "column_height": 2.0, "tank_length": 4.0, "tank_hei
 
 def build(spacing: float) -> Simulation:
     cfg = make_run_config("dam_break", {**BASE, "spacing": spacing})
-    return Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+    return Simulation(build_scene(cfg.scene, cfg.params, cfg.solver),
                       cfg.solver)
 
 
@@ -114,7 +114,7 @@ def hydrostatic(dimension: int, spacing: float) -> Simulation:
     """A still 1 m tank (h = 1.3 Δx) for the 3D-against-2D cost per particle."""
     cfg = make_run_config("hydrostatic", {"dimension": dimension, "spacing": spacing,
                                           "h_factor": 1.3, "progress": False})
-    return Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+    return Simulation(build_scene(cfg.scene, cfg.params, cfg.solver),
                       cfg.solver)
 
 

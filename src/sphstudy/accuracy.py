@@ -6,7 +6,6 @@ returns plain numbers, so benchmarks and the workflow can tabulate them.
 
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
@@ -16,16 +15,7 @@ from scipy.optimize import minimize_scalar
 from . import theory
 from .filters import cfc_filter, sample_rate_of
 from .geometry import lattice_count
-
-
-def scene_params(ds: xr.Dataset) -> dict:
-    """The scene parameters a run dataset was made with (its ``config`` attribute)."""
-    return json.loads(ds.attrs["config"])["params"]
-
-
-def solver_settings(ds: xr.Dataset) -> dict:
-    """The solver settings a run dataset was made with (its ``config`` attribute)."""
-    return json.loads(ds.attrs["config"])["solver"]
+from .output import scene_params, solver_settings
 
 
 def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,

@@ -4,8 +4,8 @@ A checkpoint holds every array of the simulation (fluid, boundary, bodies,
 cell grid, scratch buffers: the state is restored bit for bit, so a resumed
 run continues exactly as if it had never stopped), the clock (t, steps, dt),
 what the run has recorded so far (samples and snapshots) and the run's config
-as JSON.  The file is an uncompressed ``.npz`` written to a temporary name and
-renamed; a SHA-256 over all arrays is stored inside and checked on load, so a
+as JSON.  The file is an uncompressed ``.npz`` written through
+:func:`sphstudy.output.atomic_output`; a SHA-256 over all arrays is stored inside and checked on load, so a
 truncated or corrupted file is reported instead of silently resumed.
 """
 
@@ -14,11 +14,12 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
 import numpy as np
+
+from .output import atomic_output
 
 FORMAT = 1
 _BUNDLES = ("fluid", "boundary", "bodies", "grid", "scratch")
@@ -61,17 +62,8 @@ def save_checkpoint(path: str | os.PathLike, sim, *, config_json: str,
     arrays.update({f"rec/{k}": np.asarray(v) for k, v in recorded.items()})
     header = {"format": FORMAT, "config": config_json, "t": sim.t, "steps": sim.steps,
               "dt": sim.dt, "meta": meta, "sha256": _digest(arrays)}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, __header__=np.array(json.dumps(header)), **arrays)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_output(path) as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, __header__=np.array(json.dumps(header)), **arrays)
     return path
 
 

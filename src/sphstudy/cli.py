@@ -6,7 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from .config import ConfigError, SolverConfig, describe
+from .config import SolverConfig
+from .fields import ConfigError, describe
+from .scenes import SCENES, get_scene
 
 
 def _parse_sets(items: list[str]) -> dict[str, str]:
@@ -46,23 +48,20 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_scenes(args) -> int:
-    from .scenes import SCENES
-
     if args.describe is None:
-        for name, (cls, builder) in sorted(SCENES.items()):
-            print(f"{name:14s} {(builder.__doc__ or '').strip().splitlines()[0]}")
+        for name, scene in sorted(SCENES.items()):
+            print(f"{name:14s} {scene.summary}")
         return 0
-    if args.describe not in SCENES:
-        raise ConfigError(f"field 'scene' = {args.describe!r}: must be one of "
-                          f"{', '.join(sorted(SCENES))}")
-    cls = SCENES[args.describe][0]
-    print(f"scene {args.describe}: parameters (set with --set key=value)")
-    for name, default, unit, allowed, doc in describe(cls):
+    scene = get_scene(args.describe)
+    print(f"scene {args.describe}: {scene.summary}")
+    print(f"parameters (set with --set key=value; resolution: {scene.RESOLUTION})")
+    for name, default, unit, allowed, doc in describe(scene.Params):
         print(f"  {name:18s} default {default!s:10s} {allowed:24s} {doc}")
-    rec = getattr(cls, "SOLVER_DEFAULTS", {})
-    if rec:
+    if scene.SOLVER_DEFAULTS:
         print("recommended solver settings of this scene (used unless set): "
-              + ", ".join(f"{k}={v}" for k, v in rec.items()))
+              + ", ".join(f"{k}={v}" for k, v in scene.SOLVER_DEFAULTS.items()))
+        if scene.DEFAULTS_WHY:
+            print(f"  why: {scene.DEFAULTS_WHY}")
     print("solver settings (all scenes)")
     for name, default, unit, allowed, doc in describe(SolverConfig):
         print(f"  {name:18s} default {default!s:10s} {allowed:24s} {doc}")

@@ -1,10 +1,10 @@
-"""Typed, validated configuration of a run.
+"""Typed, validated configuration of a run: the solver settings and their assembly with a
+scene's parameters.
 
-Every field of every config dataclass carries its meaning, unit and allowed
-range in ``metadata``; :func:`validate` checks an instance against them, and
-:func:`make_run_config` turns ``key=value`` overrides (from Python or the CLI)
-into a validated :class:`RunConfig`.  This is the only place where input is
-checked: the engine trusts what it receives.
+Every field carries its meaning, unit and allowed range (:mod:`sphstudy.fields`);
+:func:`make_run_config` turns ``key=value`` overrides (from Python or the CLI) into a
+validated :class:`RunConfig`.  This is the only place where input is checked: the
+engine trusts what it receives.
 """
 
 from __future__ import annotations
@@ -12,72 +12,15 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import json
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
+from .fields import ConfigError, describe, parse_value, spec, validate
+from .scenes import Scene, get_scene
 from .state import CORRECTION_NAMES, CORRECTIONS
 
-
-class ConfigError(ValueError):
-    """Invalid input; the message names the field, the value and the allowed range."""
-
-
-def spec(default: Any, doc: str, unit: str = "1", *, lo: float | None = None,
-         hi: float | None = None, lo_open: bool = False, choices: tuple | None = None,
-         optional: bool = False):
-    """A dataclass field with its documentation, unit and allowed range."""
-    meta = dict(doc=doc, unit=unit, lo=lo, hi=hi, lo_open=lo_open, choices=choices,
-                optional=optional)
-    return field(default=default, metadata=meta)
-
-
-def allowed_text(meta: dict) -> str:
-    """Human-readable allowed range of a field, e.g. '(0, 10] m'."""
-    if meta["choices"] is not None:
-        return "one of " + ", ".join(str(c) for c in meta["choices"])
-    lo, hi = meta["lo"], meta["hi"]
-    left = "(" if meta["lo_open"] else "["
-    text = f"{left}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}]"
-    return text + ("" if meta["unit"] == "1" else f" {meta['unit']}")
-
-
-def _check_value(name: str, value: Any, meta: dict) -> None:
-    where = f"field '{name}' = {value!r}"
-    if value is None:
-        if meta["optional"]:
-            return
-        raise ConfigError(f"{where}: a value is required, {allowed_text(meta)}")
-    if meta["choices"] is not None:
-        if value not in meta["choices"]:
-            raise ConfigError(f"{where}: must be {allowed_text(meta)}")
-        return
-    values = value if isinstance(value, tuple) else (value,)
-    if isinstance(value, tuple) and not value:
-        raise ConfigError(f"{where}: must not be empty; each entry in {allowed_text(meta)}")
-    for v in values:
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise ConfigError(f"{where}: must be a number in {allowed_text(meta)}")
-        if not math.isfinite(v):
-            raise ConfigError(f"{where}: must be finite, in {allowed_text(meta)}")
-        lo, hi = meta["lo"], meta["hi"]
-        below = lo is not None and (v <= lo if meta["lo_open"] else v < lo)
-        if below or (hi is not None and v > hi):
-            raise ConfigError(f"{where}: must be in {allowed_text(meta)}")
-
-
-def validate(obj: Any) -> Any:
-    """Check every field of a config dataclass against its metadata; return ``obj``."""
-    for f in dataclasses.fields(obj):
-        if "doc" in f.metadata:
-            _check_value(f.name, getattr(obj, f.name), f.metadata)
-    return obj
-
-
-def describe(cls: type) -> list[tuple[str, Any, str, str, str]]:
-    """(name, default, unit, allowed range, meaning) of every documented field."""
-    return [(f.name, f.default, f.metadata["unit"], allowed_text(f.metadata), f.metadata["doc"])
-            for f in dataclasses.fields(cls) if "doc" in f.metadata]
+__all__ = ["ConfigError", "RunConfig", "SolverConfig", "describe", "make_run_config", "spec",
+           "validate"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -174,50 +117,16 @@ class RunConfig:
                            "solver": dataclasses.asdict(self.solver)}, sort_keys=True)
 
 
-def _parse(text: str, default: Any, name: str, meta: dict, *, integer: bool = False) -> Any:
-    """Convert a CLI string to the type of the field (``integer``: an int field)."""
-    if not isinstance(text, str):
-        if integer and isinstance(text, float) and text.is_integer():
-            return int(text)
-        return text
-    t = text.strip()
-    try:
-        if t.lower() in ("", "none", "null") and meta["optional"]:
-            return None
-        if integer:
-            return int(t)
-        if isinstance(default, bool) or meta["choices"] == (True, False):
-            if t.lower() in ("true", "1", "yes", "on"):
-                return True
-            if t.lower() in ("false", "0", "no", "off"):
-                return False
-            raise ValueError
-        if isinstance(default, tuple):
-            return tuple(float(v) for v in t.split(",") if v.strip())
-        if isinstance(default, int) and not isinstance(default, bool):
-            return int(t)
-        if isinstance(default, str):
-            return t
-        if meta["choices"] is not None and all(isinstance(c, str) for c in meta["choices"]):
-            return t
-        if meta["choices"] is not None and all(isinstance(c, int) for c in meta["choices"]):
-            return int(t)
-        return float(t)
-    except ValueError:
-        raise ConfigError(f"field '{name}' = {text!r}: cannot be read as a value in "
-                          f"{allowed_text(meta)}") from None
-
-
-def make_run_config(scene: str, overrides: dict[str, Any] | None = None) -> RunConfig:
-    """Validated :class:`RunConfig` for ``scene`` with ``overrides`` (key → value or string).
+def make_run_config(scene: str | Scene, overrides: dict[str, Any] | None = None) -> RunConfig:
+    """Validated :class:`RunConfig` for ``scene`` (a registered name or a :class:`Scene`)
+    with ``overrides`` (key → value or string).
 
     Keys name a scene parameter or a :class:`SolverConfig` field; an unknown key
-    raises :class:`ConfigError` with the closest known names.
+    raises :class:`ConfigError` with the closest known names.  The scene's
+    ``SOLVER_DEFAULTS`` apply unless overridden.
     """
-    from .scenes import scene_params_class
-
-    params_cls = scene_params_class(scene)
-    scene_fields = {f.name: f for f in dataclasses.fields(params_cls)}
+    sc = get_scene(scene) if isinstance(scene, str) else scene
+    scene_fields = {f.name: f for f in dataclasses.fields(sc.Params)}
     solver_fields = {f.name: f for f in dataclasses.fields(SolverConfig)}
     scene_kw: dict[str, Any] = {}
     solver_kw: dict[str, Any] = {}
@@ -226,14 +135,12 @@ def make_run_config(scene: str, overrides: dict[str, Any] | None = None) -> RunC
         if target is None:
             close = difflib.get_close_matches(key, list(scene_fields) + list(solver_fields), n=3)
             hint = f"; did you mean {', '.join(repr(c) for c in close)}?" if close else ""
-            raise ConfigError(f"unknown field '{key}' for scene '{scene}'{hint}")
-        parsed = _parse(value, target.default, key, target.metadata,
-                        integer=str(target.type).split("|")[0].strip() == "int")
+            raise ConfigError(f"unknown field '{key}' for scene '{sc.name}'{hint}")
+        parsed = parse_value(value, target.default, key, target.metadata,
+                             integer=str(target.type).split("|")[0].strip() == "int")
         (scene_kw if key in scene_fields else solver_kw)[key] = parsed
-    # a scene may recommend solver settings (e.g. more viscosity for impacts);
-    # explicit overrides win
-    solver_kw = {**getattr(params_cls, "SOLVER_DEFAULTS", {}), **solver_kw}
-    params = validate(params_cls(**scene_kw))
-    if hasattr(params, "check"):
-        params.check()
-    return RunConfig(scene=scene, params=params, solver=validate(SolverConfig(**solver_kw)))
+    solver_kw = {**sc.SOLVER_DEFAULTS, **solver_kw}
+    params = validate(sc.Params(**scene_kw))
+    solver = validate(SolverConfig(**solver_kw))
+    sc.check(params, solver)
+    return RunConfig(scene=sc.name, params=params, solver=solver)

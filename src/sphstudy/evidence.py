@@ -414,7 +414,7 @@ def stress_settings(case: StressCase) -> dict:
         vx = case.speed / math.hypot(1.0, PLATE_SINK_RATIO)
         s.update(b_over_s=case.resolution, vx=vx, vz=vx * PLATE_SINK_RATIO, ratios="2")
     cfg = make_run_config(case.scene, dict(s))
-    scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
+    scene = build_scene(case.scene, cfg.params, cfg.solver)
     s["sample_rate"] = min(STRESS_SAMPLES / scene.end_time,
                            1.0 / acoustic_time_step(cfg.solver, scene))
     return s

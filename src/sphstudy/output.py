@@ -1,8 +1,16 @@
-"""Writing results: atomic netCDF files and VTK particle files for ParaView."""
+"""The result contract of a run: the dataset's layout, its one reader, and the one atomic
+writer of every file the project writes (netCDF, CSV, PNG, VTU, checkpoints).
+
+A run dataset has diagnostics on ``time``, gauge/contact/body records on ``time``
+(``LOADS``), particle snapshots on ``snapshot_time × particle × axis``, SI units in the
+attributes and the full config as JSON in ``attrs["config"]``, read back by
+:func:`run_config_of` (and its two views :func:`scene_params`, :func:`solver_settings`).
+"""
 
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import tempfile
 from pathlib import Path
@@ -11,13 +19,131 @@ import meshio
 import numpy as np
 import xarray as xr
 
+from ._version import __version__
+
+DIAGNOSTICS = {
+    "kinetic_energy": ("J (J/m in 2D)", "kinetic energy of the fluid"),
+    "total_mass": ("kg (kg/m in 2D)", "total fluid mass"),
+    "max_speed": ("m/s", "largest fluid particle speed"),
+    "min_density": ("kg/m^3", "smallest fluid density"),
+    "max_density": ("kg/m^3", "largest fluid density"),
+    "dt": ("s", "last time step"),
+    "retired": ("1", "spray particles retired after leaving the domain above spray_z"),
+}
+
+
+LOADS = {
+    "p_gauge": (("ratio", "gauge"), "Pa", "gauge pressure relative to p0 (NaN while dry)"),
+    "kernel_sum": (("ratio", "gauge"), "1", "Shepard denominator sum_j V_j W(r_gj, hg)"),
+    "gauge_position": (("gauge", "axis"), "m", "gauge position"),
+    "p_contact": (("segment",), "Pa", "contact normal force over contact area"),
+    "body_force": (("body", "axis"), "N (N/m in 2D)", "hydrodynamic force on the body"),
+    "body_moment": (("body",), "N m (N m/m in 2D)",
+                    "hydrodynamic pitch moment about the reference point, x-to-z positive"),
+    "body_position": (("body", "axis"), "m", "body reference point"),
+    "body_velocity": (("body", "axis"), "m/s", "body reference point velocity"),
+    "body_angle": (("body",), "rad", "body pitch, counter-clockwise in the x-z plane"),
+}
+
+
+def run_config_of(ds: xr.Dataset) -> dict:
+    """The config a run dataset was made with: {"scene", "params", "solver"} (its
+    ``config`` attribute, :meth:`~sphstudy.config.RunConfig.to_json`)."""
+    return json.loads(ds.attrs["config"])
+
+
+def scene_params(ds: xr.Dataset) -> dict:
+    """The scene parameters a run dataset was made with."""
+    return run_config_of(ds)["params"]
+
+
+def solver_settings(ds: xr.Dataset) -> dict:
+    """The solver settings a run dataset was made with."""
+    return run_config_of(ds)["solver"]
+
+
+def run_dataset(config, scene, sim, *, times, records, loads, snapshot_times, snapshots,
+                wall_time: float, threads: int) -> xr.Dataset:
+    """Assemble a run's result: ``records`` and ``loads`` are one dict per sample time
+    (``times``, s), ``snapshots`` one dict per ``snapshot_times`` entry; ``wall_time`` (s)
+    and ``threads`` are recorded in the attributes."""
+    ds = _dataset(config, scene, sim, times, records, snapshot_times, snapshots, wall_time,
+                  threads)
+    return ds.merge(_loads_dataset(scene, sim, loads, times))
+
+
+def _loads_dataset(scene, sim, loads, times) -> xr.Dataset:
+    axes = ["x", "z"] if scene.dimension == 2 else ["x", "y", "z"]
+    data = {}
+    for name, (dims, unit, long_name) in LOADS.items():
+        values = np.stack([rec[name] for rec in loads], axis=-1)
+        data[name] = xr.DataArray(values, dims=(*dims, "time"),
+                                  attrs={"units": unit, "long_name": long_name})
+    centers = np.array([sim.to_world(s.body, np.asarray(s.center, float))[0]
+                        for s in scene.segments]).reshape(len(scene.segments), scene.dimension)
+    data["segment_center"] = xr.DataArray(centers, dims=("segment", "axis"), attrs={
+        "units": "m", "long_name": "contact segment centre at t = 0"})
+    data["segment_area"] = xr.DataArray(
+        np.array([s.area for s in scene.segments], float), dims="segment",
+        attrs={"units": "m^2 (m in 2D, per unit depth)", "long_name": "contact area"})
+    coords = {"ratio": ("ratio", np.asarray(scene.ratios, float),
+                        {"units": "1", "long_name": "gauge size ratio hg / h"}),
+              "gauge": [g.name for g in scene.gauges], "segment": [s.name for s in scene.segments],
+              "body": [b.name for b in scene.bodies], "axis": axes,
+              "time": ("time", times, {"units": "s", "long_name": "simulated time"})}
+    return xr.Dataset(data, coords=coords)
+
+
+def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads) -> xr.Dataset:
+    axes = ["x", "z"] if scene.dimension == 2 else ["x", "y", "z"]
+    data = {}
+    for name, (unit, long_name) in DIAGNOSTICS.items():
+        data[name] = xr.DataArray(np.array([r[name] for r in records]), dims="time",
+                                  attrs={"units": unit, "long_name": long_name})
+    stack = {k: np.stack([s[k] for s in snapshots]) for k in snapshots[0]}
+    for name, unit, dims in (("position", "m", ("snapshot_time", "particle", "axis")),
+                             ("velocity", "m/s", ("snapshot_time", "particle", "axis")),
+                             ("pressure", "Pa", ("snapshot_time", "particle")),
+                             ("density", "kg/m^3", ("snapshot_time", "particle"))):
+        data[f"snapshot_{name}"] = xr.DataArray(stack[name], dims=dims, attrs={
+            "units": unit, "long_name": f"fluid particle {name}"
+            + (" relative to p0" if name == "pressure" else "")})
+    c = sim.constants()
+    ds = xr.Dataset(data, coords={
+        "time": ("time", times, {"units": "s", "long_name": "simulated time"}),
+        "snapshot_time": ("snapshot_time", snaps, {"units": "s"}),
+        "particle": ("particle", np.arange(scene.n_fluid)),
+        "axis": ("axis", axes)})
+    ds.attrs.update({
+        "Conventions": "CF-1.8", "title": f"sphstudy run of scene {scene.name}",
+        "scene": scene.name, "dimension": scene.dimension, "spacing": scene.spacing,
+        "spacing_units": "m", "h": c.h, "h_units": "m", "c0": c.c0, "c0_units": "m/s",
+        "rho0": config.solver.rho0, "rho0_units": "kg/m^3", "gravity": config.solver.gravity,
+        "gravity_units": "m/s^2 along -z", "correction": config.solver.correction,
+        "n_fluid": scene.n_fluid,
+        "n_wall": scene.n_wall, "steps": sim.steps, "wall_time_s": wall, "threads": threads,
+        "sphstudy_version": __version__, "config": config.to_json()})
+    return ds
+
+
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
 
 @contextlib.contextmanager
 def atomic_output(path: str | os.PathLike):
-    """Yield a temporary path beside ``path`` (same suffix); rename it to ``path`` on success.
+    """Yield a temporary path beside ``path`` (same suffix); on success flush it to disk
+    and rename it to ``path``.
 
-    A writer killed or failing inside the block leaves no file under the final
-    name, so nothing that looks complete is ever half written.
+    A writer killed or failing inside the block leaves no file under the final name, so
+    nothing that looks complete is ever half written; the fsync before the rename means a
+    crash of the machine cannot leave a complete name over incomplete data either.  The
+    file gets the permissions of an ordinary new file (0666 less the umask), not the
+    temporary file's 0600.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -26,6 +152,9 @@ def atomic_output(path: str | os.PathLike):
     os.close(fd)
     try:
         yield Path(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -16,6 +16,7 @@ import xarray as xr  # noqa: E402
 
 from . import theory  # noqa: E402
 from .output import atomic_output  # noqa: E402
+from .scenes import get_scene  # noqa: E402
 
 KPA = 1e-3
 MS = 1e3
@@ -204,9 +205,8 @@ def plot_stability_map(table: pd.DataFrame, out: str | Path) -> Path:
 
 
 def _finest(ds: xr.Dataset) -> float:
-    """The finest resolution value of a study (smallest spacing, largest b/s)."""
-    values = ds.resolution.values
-    return float(values.min() if ds.resolution.attrs.get("units") == "m" else values.max())
+    """The finest resolution value of a study dataset (its scene says which way)."""
+    return get_scene(ds.attrs["scene"]).finest(ds.resolution.values)
 
 
 def scene_params(ds: xr.Dataset) -> dict:

@@ -1,4 +1,7 @@
-"""Run a scene: the Python outer loop over sample times around the numba time loop."""
+"""Run a scene: the Python outer loop over sample times around the numba time loop.
+
+It schedules the stops (samples, snapshots, checkpoints) and records what each stop
+takes; the layout of the result is :func:`sphstudy.output.run_dataset`'s."""
 
 from __future__ import annotations
 
@@ -9,22 +12,13 @@ import numpy as np
 import xarray as xr
 from tqdm.auto import tqdm
 
-from . import __version__
 from .checkpoint import load_checkpoint, restore_simulation, save_checkpoint
-from .config import ConfigError, RunConfig, make_run_config
+from .config import RunConfig, make_run_config
 from .diagnostics import sample_diagnostics
+from .fields import ConfigError
+from .output import run_dataset
 from .scenes import build_scene
 from .solver import Simulation, acoustic_time_step, set_threads
-
-DIAGNOSTICS = {
-    "kinetic_energy": ("J (J/m in 2D)", "kinetic energy of the fluid"),
-    "total_mass": ("kg (kg/m in 2D)", "total fluid mass"),
-    "max_speed": ("m/s", "largest fluid particle speed"),
-    "min_density": ("kg/m^3", "smallest fluid density"),
-    "max_density": ("kg/m^3", "largest fluid density"),
-    "dt": ("s", "last time step"),
-    "retired": ("1", "spray particles retired after leaving the domain above spray_z"),
-}
 
 
 def check_sample_rate(rate: float, dt_acoustic: float) -> None:
@@ -119,7 +113,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
         raise TypeError("overrides are only accepted with a scene name")
     cfg = config.solver
     threads = set_threads(cfg.threads)
-    scene = build_scene(config.scene, config.params, h_over_dx=cfg.h_factor)
+    scene = build_scene(config.scene, config.params, cfg)
     end_time = cfg.end_time if cfg.end_time is not None else scene.end_time
     rate = cfg.sample_rate if cfg.sample_rate is not None else scene.sample_rate
     check_sample_rate(rate, acoustic_time_step(cfg, scene))
@@ -162,8 +156,9 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
                                       "wall_s": wall_before + now - wall0})
                 last_ckpt_wall, last_ckpt_t = _time.perf_counter(), sim.t
     wall = wall_before + _time.perf_counter() - wall0
-    ds = _dataset(config, scene, sim, times, log.records, snaps, log.snapshots, wall, threads)
-    return ds.merge(_loads_dataset(scene, sim, log.loads, times))
+    return run_dataset(config, scene, sim, times=times, records=log.records, loads=log.loads,
+                       snapshot_times=snaps, snapshots=log.snapshots, wall_time=wall,
+                       threads=threads)
 
 
 class _RunLog:
@@ -209,71 +204,3 @@ def sample_loads(sim: Simulation, cfg) -> dict[str, np.ndarray]:
             "p_contact": sim.contact_pressures(), "body_force": bd.force.copy(),
             "body_moment": bd.moment.copy(), "body_position": bd.pos.copy(),
             "body_velocity": bd.vel.copy(), "body_angle": bd.angle.copy()}
-
-
-LOADS = {
-    "p_gauge": (("ratio", "gauge"), "Pa", "gauge pressure relative to p0 (NaN while dry)"),
-    "kernel_sum": (("ratio", "gauge"), "1", "Shepard denominator sum_j V_j W(r_gj, hg)"),
-    "gauge_position": (("gauge", "axis"), "m", "gauge position"),
-    "p_contact": (("segment",), "Pa", "contact normal force over contact area"),
-    "body_force": (("body", "axis"), "N (N/m in 2D)", "hydrodynamic force on the body"),
-    "body_moment": (("body",), "N m (N m/m in 2D)",
-                    "hydrodynamic pitch moment about the reference point, x-to-z positive"),
-    "body_position": (("body", "axis"), "m", "body reference point"),
-    "body_velocity": (("body", "axis"), "m/s", "body reference point velocity"),
-    "body_angle": (("body",), "rad", "body pitch, counter-clockwise in the x-z plane"),
-}
-
-
-def _loads_dataset(scene, sim, loads, times) -> xr.Dataset:
-    axes = ["x", "z"] if scene.dimension == 2 else ["x", "y", "z"]
-    data = {}
-    for name, (dims, unit, long_name) in LOADS.items():
-        values = np.stack([rec[name] for rec in loads], axis=-1)
-        data[name] = xr.DataArray(values, dims=(*dims, "time"),
-                                  attrs={"units": unit, "long_name": long_name})
-    centers = np.array([sim.to_world(s.body, np.asarray(s.center, float))[0]
-                        for s in scene.segments]).reshape(len(scene.segments), scene.dimension)
-    data["segment_center"] = xr.DataArray(centers, dims=("segment", "axis"), attrs={
-        "units": "m", "long_name": "contact segment centre at t = 0"})
-    data["segment_area"] = xr.DataArray(
-        np.array([s.area for s in scene.segments], float), dims="segment",
-        attrs={"units": "m^2 (m in 2D, per unit depth)", "long_name": "contact area"})
-    coords = {"ratio": ("ratio", np.asarray(scene.ratios, float),
-                        {"units": "1", "long_name": "gauge size ratio hg / h"}),
-              "gauge": [g.name for g in scene.gauges], "segment": [s.name for s in scene.segments],
-              "body": [b.name for b in scene.bodies], "axis": axes,
-              "time": ("time", times, {"units": "s", "long_name": "simulated time"})}
-    return xr.Dataset(data, coords=coords)
-
-
-def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads) -> xr.Dataset:
-    axes = ["x", "z"] if scene.dimension == 2 else ["x", "y", "z"]
-    data = {}
-    for name, (unit, long_name) in DIAGNOSTICS.items():
-        data[name] = xr.DataArray(np.array([r[name] for r in records]), dims="time",
-                                  attrs={"units": unit, "long_name": long_name})
-    stack = {k: np.stack([s[k] for s in snapshots]) for k in snapshots[0]}
-    for name, unit, dims in (("position", "m", ("snapshot_time", "particle", "axis")),
-                             ("velocity", "m/s", ("snapshot_time", "particle", "axis")),
-                             ("pressure", "Pa", ("snapshot_time", "particle")),
-                             ("density", "kg/m^3", ("snapshot_time", "particle"))):
-        data[f"snapshot_{name}"] = xr.DataArray(stack[name], dims=dims, attrs={
-            "units": unit, "long_name": f"fluid particle {name}"
-            + (" relative to p0" if name == "pressure" else "")})
-    c = sim.constants()
-    ds = xr.Dataset(data, coords={
-        "time": ("time", times, {"units": "s", "long_name": "simulated time"}),
-        "snapshot_time": ("snapshot_time", snaps, {"units": "s"}),
-        "particle": ("particle", np.arange(scene.n_fluid)),
-        "axis": ("axis", axes)})
-    ds.attrs.update({
-        "Conventions": "CF-1.8", "title": f"sphstudy run of scene {scene.name}",
-        "scene": scene.name, "dimension": scene.dimension, "spacing": scene.spacing,
-        "spacing_units": "m", "h": c.h, "h_units": "m", "c0": c.c0, "c0_units": "m/s",
-        "rho0": config.solver.rho0, "rho0_units": "kg/m^3", "gravity": config.solver.gravity,
-        "gravity_units": "m/s^2 along -z", "correction": config.solver.correction,
-        "n_fluid": scene.n_fluid,
-        "n_wall": scene.n_wall, "steps": sim.steps, "wall_time_s": wall, "threads": threads,
-        "sphstudy_version": __version__, "config": config.to_json()})
-    return ds

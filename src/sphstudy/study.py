@@ -21,14 +21,10 @@ import xarray as xr
 
 from .config import ConfigError, RunConfig, make_run_config
 from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
-from .output import atomic_output, write_netcdf
+from ._version import __version__
+from .output import atomic_output, scene_params, write_netcdf
+from .scenes import SCENES, get_scene
 
-#: name of the resolution parameter of each scene (the sweep's ``resolution`` axis)
-RESOLUTION_PARAMETER = {"wedge2d": "spacing", "flat_plate2d": "b_over_s",
-                        "ditching3d": "spacing", "dam_break": "spacing",
-                        "hydrostatic": "spacing"}
-#: units of the resolution parameter
-RESOLUTION_UNITS = {"spacing": "m", "b_over_s": "1"}
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
 
 
@@ -43,7 +39,7 @@ class StudyRun:
     @property
     def run_id(self) -> str:
         """File stem, e.g. ``spacing0.006_rusanov`` or ``b_over_s50_none``."""
-        return f"{RESOLUTION_PARAMETER[self.scene]}{self.resolution:g}_{self.correction}"
+        return f"{get_scene(self.scene).RESOLUTION}{self.resolution:g}_{self.correction}"
 
 
 def parse_filter(name: str) -> tuple[str, float]:
@@ -82,7 +78,7 @@ def run_config(study: dict, run: StudyRun, *, threads: int | None = None) -> Run
     """Validated config of one study run (raises :class:`ConfigError` naming the key)."""
     scene_spec = study["scenes"][run.scene]
     overrides = {**scene_spec.get("params", {}),
-                 RESOLUTION_PARAMETER[run.scene]: run.resolution,
+                 get_scene(run.scene).RESOLUTION: run.resolution,
                  "correction": run.correction,
                  "ratios": tuple(float(r) for r in study["ratios"]),
                  "progress": False}
@@ -102,9 +98,9 @@ def check_study(study: dict) -> list[StudyRun]:
     and filters, and every run's full config through :mod:`sphstudy.config`.
     """
     for scene in study["scenes"]:
-        if scene not in RESOLUTION_PARAMETER:
+        if scene not in SCENES:
             raise ConfigError(f"field 'scenes' has {scene!r}: must be one of "
-                              f"{', '.join(sorted(RESOLUTION_PARAMETER))}")
+                              f"{', '.join(sorted(SCENES))}")
     ratios = study.get("ratios") or []
     if not ratios:
         raise ConfigError("field 'ratios' is empty: give at least one gauge ratio Π >= 1")
@@ -159,7 +155,8 @@ def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
     with xr.open_dataset(run_file) as ds:
         t = ds.time.values
         rate = sample_rate_of(t)
-        res_name = RESOLUTION_PARAMETER[ds.attrs["scene"]]
+        scene = get_scene(ds.attrs["scene"])
+        res_name = scene.RESOLUTION
         data = {}
         for var in ("p_gauge", "p_contact"):
             raw = ds[var].values
@@ -172,13 +169,13 @@ def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
                                           "segment": ds.segment})
         out_ds = out_ds.expand_dims(resolution=[float(resolution)],
                                     correction=np.array([ds.attrs["correction"]], object))
-        out_ds["resolution"].attrs.update(units=RESOLUTION_UNITS[res_name],
+        out_ds["resolution"].attrs.update(units=scene.resolution_units,
                                           long_name=f"resolution parameter {res_name}")
         out_ds["wall_time"] = (("resolution", "correction"), [[ds.attrs["wall_time_s"]]],
                                {"units": "s", "long_name": "solver wall time"})
         out_ds["n_fluid"] = (("resolution", "correction"), [[ds.attrs["n_fluid"]]],
                              {"units": "1", "long_name": "fluid particles"})
-        params = json.loads(ds.attrs["config"])["params"]
+        params = scene_params(ds)
         params.pop(res_name, None)        # differs between runs; it is the resolution axis
         out_ds.attrs.update(scene=ds.attrs["scene"], scene_params=json.dumps(params,
                                                                              sort_keys=True))
@@ -263,7 +260,6 @@ def write_peaks(study_file: str | Path, *, post_window: float, out: str | Path) 
 
 def history_text(study: dict) -> str:
     """netCDF ``history`` line: what made the dataset and with which study config."""
-    from . import __version__
     return f"sphstudy {__version__} study; config: {json.dumps(study, sort_keys=True)}"
 
 
@@ -278,8 +274,8 @@ def warm_up(study: dict, *, threads: int) -> list[str]:
 
     done = []
     for scene, spec_ in study["scenes"].items():
-        key = RESOLUTION_PARAMETER[scene]
-        coarse = max(spec_["resolutions"]) if key == "spacing" else min(spec_["resolutions"])
+        key = get_scene(scene).RESOLUTION
+        coarse = get_scene(scene).coarsest(spec_["resolutions"])
         for corr in study["corrections"]:
             run = StudyRun(scene=scene, resolution=float(coarse), correction=corr)
             cfg = run_config(study, run, threads=threads)
@@ -312,3 +308,8 @@ def benchmark_table(records: list[str | Path], runs: list[str | Path], *,
     with atomic_output(out) as tmp:
         pd.DataFrame(rows).to_csv(tmp, index=False)
     return Path(out)
+
+
+def finest_resolution(study: dict, scene: str) -> float:
+    """The finest resolution value of ``scene`` in ``study`` (the scene says which way)."""
+    return get_scene(scene).finest(study["scenes"][scene]["resolutions"])

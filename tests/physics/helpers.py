@@ -12,7 +12,7 @@ from ..twins import kernel_average_brute_force
 
 def simulation(scene: str, **overrides) -> Simulation:
     cfg = make_run_config(scene, {"progress": False, **overrides})
-    return Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+    return Simulation(build_scene(cfg.scene, cfg.params, cfg.solver),
                       cfg.solver)
 
 

@@ -110,7 +110,7 @@ def test_work_of_the_moving_body_matches_its_load_times_velocity():
     from sphstudy.scenes import build_scene
     cfg = make_run_config("wedge2d", {"spacing": 0.02, "correction": "rusanov",
                                       "progress": False})
-    sim = Simulation(build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor),
+    sim = Simulation(build_scene(cfg.scene, cfg.params, cfg.solver),
                      cfg.solver)
     times = np.linspace(0.0, 0.012, 241)
     power = [0.0]

@@ -16,7 +16,7 @@ G = 9.81
 
 def _hydrostatic_scene(**params):
     cfg = make_run_config("hydrostatic", {"progress": False, **params})
-    return build_scene(cfg.scene, cfg.params, h_over_dx=cfg.solver.h_factor), cfg.solver
+    return build_scene(cfg.scene, cfg.params, cfg.solver), cfg.solver
 
 
 def test_gauges_are_passive_bitwise():

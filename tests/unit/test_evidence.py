@@ -34,7 +34,7 @@ def test_stress_settings_sample_no_faster_than_the_acoustic_step_and_keep_the_si
                  [c for c in cases if c.scene == "flat_plate2d"][-1]):
         s = evidence.stress_settings(case)
         cfg = make_run_config(case.scene, dict(s))
-        scene = build_scene(case.scene, cfg.params, h_over_dx=cfg.solver.h_factor)
+        scene = build_scene(case.scene, cfg.params, cfg.solver)
         dt = acoustic_time_step(cfg.solver, scene)
         assert 1.0 / s["sample_rate"] >= dt * (1 - 1e-12)
     plate = evidence.stress_settings([c for c in cases if c.scene == "flat_plate2d"][-1])

@@ -11,7 +11,7 @@ from sphstudy.scenes import SCENES, build_scene
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_every_scene_builds_at_defaults(name):
     cfg = make_run_config(name, {})
-    sc = build_scene(name, cfg.params, h_over_dx=cfg.solver.h_factor)
+    sc = build_scene(name, cfg.params, cfg.solver)
     assert sc.n_fluid > 0 and sc.fluid_pos.shape[1] == sc.dimension
     assert not sc.fluid_pos.flags.writeable           # frozen description
     inside = np.all((sc.fluid_pos > sc.domain_lo) & (sc.fluid_pos < sc.domain_hi), axis=1)
@@ -26,7 +26,7 @@ def test_impact_scenes_put_the_calm_surface_where_the_body_starts(name, override
     # spacing (these ones do not divide the tank depth), and the wedge's full model must
     # be symmetric about the keel
     cfg = make_run_config(name, overrides)
-    sc = build_scene(name, cfg.params, h_over_dx=cfg.solver.h_factor)
+    sc = build_scene(name, cfg.params, cfg.solver)
     assert sc.fluid_pos[:, -1].max() == pytest.approx(-0.5 * sc.spacing, abs=1e-12)
     if name == "wedge2d" and not overrides.get("symmetric", True):
         assert sc.fluid_pos[:, 0].min() == pytest.approx(-sc.fluid_pos[:, 0].max(), abs=1e-12)
@@ -64,7 +64,7 @@ def test_wedge_run_writes_the_gauge_contract():
 
 def test_flat_plate_geometry_motion_and_panels():
     cfg = make_run_config("flat_plate2d", {"b_over_s": "20"})
-    sc = build_scene("flat_plate2d", cfg.params, h_over_dx=cfg.solver.h_factor)
+    sc = build_scene("flat_plate2d", cfg.params, cfg.solver)
     assert sc.spacing == pytest.approx(0.3048 / 20)
     body = sc.bodies[0]
     assert body.angle == pytest.approx(np.radians(6.0)) and body.motion.kind == "prescribed"
@@ -80,7 +80,7 @@ def test_flat_plate_geometry_motion_and_panels():
     assert 1.77 * sc.end_time >= 1.524 * np.sin(np.radians(6.0))
     assert cfg.solver.wall_alpha == 0.0 and cfg.solver.alpha == 0.1   # slip walls recommended
     free = make_run_config("flat_plate2d", {"b_over_s": "20", "vertical": "free"})
-    m = build_scene("flat_plate2d", free.params, h_over_dx=1.5).bodies[0].motion
+    m = build_scene("flat_plate2d", free.params, free.solver).bodies[0].motion
     assert m.kind == "dynamic" and m.free == (False, True, False)
     assert m.mass == pytest.approx(499.0 / 0.3048)
     with pytest.raises(ConfigError, match="'vertical'"):
@@ -91,7 +91,7 @@ def test_flat_plate_geometry_motion_and_panels():
 
 def test_ditching_half_model_and_contact_panel():
     cfg = make_run_config("ditching3d", {"spacing": "0.02"})
-    sc = build_scene("ditching3d", cfg.params, h_over_dx=cfg.solver.h_factor)
+    sc = build_scene("ditching3d", cfg.params, cfg.solver)
     assert sc.dimension == 3
     assert sc.fluid_pos[:, 1].min() > 0.0                 # half model: y ≥ 0 only
     assert np.any((sc.wall_pos[:, 1] < 0) & (sc.wall_pos[:, 2] > 0.1))  # symmetry wall rises

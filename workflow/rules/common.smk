@@ -6,7 +6,7 @@ import json
 from snakemake.utils import min_version, validate
 
 from sphstudy.config import ConfigError
-from sphstudy.study import RESOLUTION_PARAMETER, check_study, run_config
+from sphstudy.study import check_study, finest_resolution, run_config
 
 min_version("8.0")
 
@@ -52,5 +52,4 @@ def study_outputs():
 
 
 def finest(scene):
-    values = config["scenes"][scene]["resolutions"]
-    return float(min(values) if RESOLUTION_PARAMETER[scene] == "spacing" else max(values))
+    return finest_resolution(config, scene)

@@ -1,8 +1,11 @@
-"""The frozen description a scene builder returns, and its parts."""
+"""A scene: the class every scene is (:class:`Scene`), and the frozen description its
+builder returns (:class:`SceneDescription`) with its parts."""
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
@@ -158,3 +161,56 @@ class SceneDescription:
     @property
     def n_boundary(self) -> int:
         return self.n_wall + sum(b.local.shape[0] for b in self.bodies)
+
+
+class SolverSettings(Protocol):
+    """What a scene builder may read of the solver settings (a
+    :class:`~sphstudy.config.SolverConfig` provides it)."""
+
+    h_factor: float     # h/Δx: sizes the wall layers to cover the support 2h
+    gravity: float      # m/s², along −z
+
+
+class Scene:
+    """A scene: parameters in, a frozen :class:`SceneDescription` out.
+
+    A subclass sets ``name``, ``Params`` (a frozen dataclass of :func:`~sphstudy.fields.spec`
+    fields), optionally ``SOLVER_DEFAULTS`` (solver settings this scene recommends, used
+    unless set, with the reasons in ``DEFAULTS_WHY``), ``RESOLUTION`` (the parameter a study
+    refines) and ``FINER`` (−1: smaller values are finer, as a spacing; +1: larger, as b/s),
+    and implements :meth:`build`; :meth:`check` adds checks across fields.  Register an
+    instance with :func:`sphstudy.scenes.register`.  A builder is pure: it reads no files and
+    keeps no state.
+    """
+
+    name: ClassVar[str]
+    Params: ClassVar[type]
+    SOLVER_DEFAULTS: ClassVar[dict[str, Any]] = {}
+    DEFAULTS_WHY: ClassVar[str] = ""
+    RESOLUTION: ClassVar[str] = "spacing"
+    FINER: ClassVar[int] = -1
+
+    @property
+    def summary(self) -> str:
+        """The first line of the class docstring."""
+        return (type(self).__doc__ or self.name).strip().splitlines()[0]
+
+    @property
+    def resolution_units(self) -> str:
+        """Unit of the resolution parameter (from its field spec)."""
+        return {f.name: f for f in dataclasses.fields(self.Params)}[self.RESOLUTION].metadata["unit"]
+
+    def finest(self, values) -> float:
+        """The finest of the resolution ``values``."""
+        return float(min(values) if self.FINER < 0 else max(values))
+
+    def coarsest(self, values) -> float:
+        """The coarsest of the resolution ``values``."""
+        return float(max(values) if self.FINER < 0 else min(values))
+
+    def check(self, params, solver: SolverSettings) -> None:
+        """Checks across fields; raise :class:`~sphstudy.fields.ConfigError` naming one."""
+
+    def build(self, params, solver: SolverSettings) -> SceneDescription:
+        """The scene's particles, walls, bodies and gauges (SI units)."""
+        raise NotImplementedError

@@ -7,11 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import ConfigError, spec
+from ..fields import ConfigError, spec
 from ..geometry import lattice_block, wall_layers, wall_shell
-from .base import SceneDescription, frozen_array
-
-G = 9.81
+from .base import Scene, SceneDescription, SolverSettings, frozen_array
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -26,20 +24,8 @@ class DamBreakParams:
                               lo_open=True)
     spacing: float = spec(0.00625, "particle spacing Δx", "m", lo=0.0, hi=10.0, lo_open=True)
 
-    def check(self) -> None:
-        if self.column_width > self.tank_length:
-            raise ConfigError(f"field 'column_width' = {self.column_width!r}: must be <= "
-                              f"tank_length = {self.tank_length} m")
-        if self.column_height > self.tank_height:
-            raise ConfigError(f"field 'column_height' = {self.column_height!r}: must be <= "
-                              f"tank_height = {self.tank_height} m")
-        if min(self.column_width, self.column_height) / self.spacing < 4:
-            raise ConfigError(f"field 'spacing' = {self.spacing!r}: must resolve the column "
-                              f"with at least 4 particles, i.e. <= "
-                              f"{min(self.column_width, self.column_height) / 4} m")
 
-
-def build_dam_break(p: DamBreakParams, *, h_over_dx: float) -> SceneDescription:
+def build_dam_break(p: DamBreakParams, solver: SolverSettings) -> SceneDescription:
     """Column [0, a] × [0, H] at rest in hydrostatic balance, released at t = 0.
 
     The tank is closed by walls on the bottom and both sides (open top).  The
@@ -49,7 +35,7 @@ def build_dam_break(p: DamBreakParams, *, h_over_dx: float) -> SceneDescription:
     """
     dx = p.spacing
     fluid = lattice_block((0.0, 0.0), (p.column_width, p.column_height), dx)
-    layers = wall_layers(h_over_dx * dx, dx)
+    layers = wall_layers(solver.h_factor * dx, dx)
     walls = wall_shell((0.0, 0.0), (p.tank_length, p.tank_height), dx, layers)
     pad = (layers + 1) * dx
     dom_lo = np.array([-pad, -pad])
@@ -60,5 +46,30 @@ def build_dam_break(p: DamBreakParams, *, h_over_dx: float) -> SceneDescription:
         fluid_pos=frozen_array(fluid), fluid_vel=frozen_array(np.zeros_like(fluid)),
         fluid_depth=frozen_array(depth), wall_pos=frozen_array(walls),
         domain_lo=frozen_array(dom_lo), domain_hi=frozen_array(dom_hi),
-        u_max=2.0 * math.sqrt(G * p.column_height),
-        end_time=3.0 / math.sqrt(2.0 * G / p.column_width), sample_rate=400.0)
+        u_max=2.0 * math.sqrt(solver.gravity * p.column_height),
+        end_time=3.0 / math.sqrt(2.0 * solver.gravity / p.column_width), sample_rate=400.0)
+
+
+class DamBreak(Scene):
+    """2D collapsing water column after Martin & Moyce (1952)."""
+
+    name = "dam_break"
+    Params = DamBreakParams
+
+    def check(self, p: DamBreakParams, solver: SolverSettings) -> None:
+        if solver.gravity <= 0.0:
+            raise ConfigError(f"field 'gravity' = {solver.gravity!r}: this scene is driven by "
+                              f"gravity; must be in (0, 100] m/s^2")
+        if p.column_width > p.tank_length:
+            raise ConfigError(f"field 'column_width' = {p.column_width!r}: must be <= "
+                              f"tank_length = {p.tank_length} m")
+        if p.column_height > p.tank_height:
+            raise ConfigError(f"field 'column_height' = {p.column_height!r}: must be <= "
+                              f"tank_height = {p.tank_height} m")
+        if min(p.column_width, p.column_height) / p.spacing < 4:
+            raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve the column "
+                              f"with at least 4 particles, i.e. <= "
+                              f"{min(p.column_width, p.column_height) / 4} m")
+
+    def build(self, p: DamBreakParams, solver: SolverSettings) -> SceneDescription:
+        return build_dam_break(p, solver)

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 
-from ..config import ConfigError, spec
+from ..fields import ConfigError, spec
 from ..geometry import lattice_block, wall_layers
-from .base import BodySpec, Motion, SceneDescription, frozen_array
-from .plate import (PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
+from .base import BodySpec, Motion, Scene, SceneDescription, SolverSettings, frozen_array
+from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
                     spray_root_speed, submersion_time, surface_gauges, surface_segments, tank)
 
 
@@ -19,11 +18,9 @@ from .plate import (PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particle
 class DitchingParams:
     """Parameters of the ``ditching3d`` scene (defaults: the paper's SMAES load case).
 
-    Recommended solver settings: ``plate.PLATE_SOLVER_DEFAULTS`` (α = 0.1, no
-    tension, slip walls; the reasons are given there).
+    The scene recommends ``plate.PLATE_SOLVER_DEFAULTS`` (α = 0.1, no tension, slip
+    walls; the reasons are given there).
     """
-
-    SOLVER_DEFAULTS: ClassVar[dict] = PLATE_SOLVER_DEFAULTS
 
     pitch: float = spec(10.0, "pitch angle α, leading edge up (kept constant)", "deg",
                         lo=1.0, hi=45.0)
@@ -51,21 +48,8 @@ class DitchingParams:
     end_margin: float = spec(0.5, "run past the geometric wetting of the foremost gauge by "
                              "this fraction", lo=0.0, hi=10.0)
 
-    def check(self) -> None:
-        if self.plate_width / self.spacing < 8:
-            raise ConfigError(f"field 'spacing' = {self.spacing!r}: the plate width must be "
-                              f"resolved by at least 8 particles, i.e. <= "
-                              f"{self.plate_width / 8} m")
-        sink = (1.0 + self.end_margin) * max(self.gauges) * self.plate_length * math.sin(
-            math.radians(self.pitch))
-        check_clear_of_bottom(tank_depth=self.tank_depth, length=self.plate_length, sink=sink,
-                              spacing=self.spacing)
-        if self.contact_area ** 0.5 > self.plate_width:
-            raise ConfigError(f"field 'contact_area' = {self.contact_area!r}: the panel must "
-                              f"fit on the plate, <= {self.plate_width ** 2} m^2")
 
-
-def build_ditching(p: DitchingParams, *, h_over_dx: float) -> SceneDescription:
+def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescription:
     """Rigid plate pitched α, advancing at U and sinking at V, half model about y = 0.
 
     The flow is symmetric about the plate's centre plane, so only y ≥ 0 is
@@ -80,7 +64,7 @@ def build_ditching(p: DitchingParams, *, h_over_dx: float) -> SceneDescription:
     speed U + V/tan α.  At t = 0 the trailing edge touches the calm level.
     """
     dx = p.spacing
-    layers = wall_layers(h_over_dx * dx, dx)
+    layers = wall_layers(solver.h_factor * dx, dx)
     pitch = math.radians(p.pitch)
     L = p.plate_length
     half = 0.5 * p.plate_width
@@ -108,3 +92,28 @@ def build_ditching(p: DitchingParams, *, h_over_dx: float) -> SceneDescription:
         domain_hi=frozen_array([hi[0] + pad, hi[1] + pad, top]),
         u_max=spray_root_speed(p.vx, p.vz, p.pitch), end_time=end, sample_rate=20000.0,
         bodies=(body,), gauges=gauges, segments=segments, ratios=tuple(p.ratios), spray_z=0.0)
+
+
+class Ditching(Scene):
+    """3D guided plate ditching after the SMAES/CNR-INSEAN tests, half model."""
+
+    name = "ditching3d"
+    Params = DitchingParams
+    SOLVER_DEFAULTS = PLATE_SOLVER_DEFAULTS
+    DEFAULTS_WHY = PLATE_DEFAULTS_WHY
+
+    def check(self, p: DitchingParams, solver: SolverSettings) -> None:
+        if p.plate_width / p.spacing < 8:
+            raise ConfigError(f"field 'spacing' = {p.spacing!r}: the plate width must be "
+                              f"resolved by at least 8 particles, i.e. <= "
+                              f"{p.plate_width / 8} m")
+        sink = (1.0 + p.end_margin) * max(p.gauges) * p.plate_length * math.sin(
+            math.radians(p.pitch))
+        check_clear_of_bottom(tank_depth=p.tank_depth, length=p.plate_length, sink=sink,
+                              spacing=p.spacing)
+        if p.contact_area ** 0.5 > p.plate_width:
+            raise ConfigError(f"field 'contact_area' = {p.contact_area!r}: the panel must "
+                              f"fit on the plate, <= {p.plate_width ** 2} m^2")
+
+    def build(self, p: DitchingParams, solver: SolverSettings) -> SceneDescription:
+        return build_ditching(p, solver)

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 
-from ..config import ConfigError, spec
+from ..fields import ConfigError, spec
 from ..geometry import wall_layers
-from .base import BodySpec, Motion, SceneDescription, frozen_array
-from .plate import (PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
+from .base import BodySpec, Motion, Scene, SceneDescription, SolverSettings, frozen_array
+from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
                     spray_root_speed, submersion_time, surface_gauges, surface_segments, tank)
 
 
@@ -19,11 +18,9 @@ from .plate import (PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particle
 class FlatPlateParams:
     """Parameters of the ``flat_plate2d`` scene (defaults: Smiley run 4).
 
-    Recommended solver settings: ``plate.PLATE_SOLVER_DEFAULTS`` (α = 0.1, no
-    tension, slip walls; the reasons are given there).
+    The scene recommends ``plate.PLATE_SOLVER_DEFAULTS`` (α = 0.1, no tension, slip
+    walls; the reasons are given there).
     """
-
-    SOLVER_DEFAULTS: ClassVar[dict] = PLATE_SOLVER_DEFAULTS
 
     pitch: float = spec(6.0, "pitch angle α, leading edge up (kept constant)", "deg",
                         lo=1.0, hi=45.0)
@@ -63,17 +60,8 @@ class FlatPlateParams:
         """Particle spacing s = b / (b/s), m."""
         return self.plate_width / self.b_over_s
 
-    def check(self) -> None:
-        if self.plate_length / self.spacing < 20:
-            raise ConfigError(f"field 'b_over_s' = {self.b_over_s!r}: the plate length must be "
-                              f"resolved by at least 20 particles, i.e. b/s >= "
-                              f"{20 * self.plate_width / self.plate_length:.3g}")
-        sink = (1.0 + self.end_margin) * self.plate_length * math.sin(math.radians(self.pitch))
-        check_clear_of_bottom(tank_depth=self.tank_depth, length=self.plate_length, sink=sink,
-                              spacing=self.spacing)
 
-
-def build_flat_plate(p: FlatPlateParams, *, h_over_dx: float) -> SceneDescription:
+def build_flat_plate(p: FlatPlateParams, solver: SolverSettings) -> SceneDescription:
     """Rigid plate pitched α, advancing at U and sinking at V into water at rest.
 
     At t = 0 the trailing edge touches the calm level z = 0 at x = 0.  The
@@ -90,7 +78,7 @@ def build_flat_plate(p: FlatPlateParams, *, h_over_dx: float) -> SceneDescriptio
     at least one kernel support thick.
     """
     dx = p.spacing
-    layers = wall_layers(h_over_dx * dx, dx)
+    layers = wall_layers(solver.h_factor * dx, dx)
     pitch = math.radians(p.pitch)
     L = p.plate_length
     end = (1.0 + p.end_margin) * submersion_time(L, p.pitch, p.vz)
@@ -118,3 +106,26 @@ def build_flat_plate(p: FlatPlateParams, *, h_over_dx: float) -> SceneDescriptio
         domain_hi=frozen_array([hi[0] + pad, top]),
         u_max=spray_root_speed(p.vx, p.vz, p.pitch), end_time=end, sample_rate=20000.0,
         bodies=(body,), gauges=gauges, segments=segments, ratios=tuple(p.ratios), spray_z=0.0)
+
+
+class FlatPlate(Scene):
+    """2D guided flat-plate ditching after Smiley (1951) run 4 (paper §5.2)."""
+
+    name = "flat_plate2d"
+    Params = FlatPlateParams
+    SOLVER_DEFAULTS = PLATE_SOLVER_DEFAULTS
+    DEFAULTS_WHY = PLATE_DEFAULTS_WHY
+    RESOLUTION = "b_over_s"
+    FINER = 1
+
+    def check(self, p: FlatPlateParams, solver: SolverSettings) -> None:
+        if p.plate_length / p.spacing < 20:
+            raise ConfigError(f"field 'b_over_s' = {p.b_over_s!r}: the plate length must be "
+                              f"resolved by at least 20 particles, i.e. b/s >= "
+                              f"{20 * p.plate_width / p.plate_length:.3g}")
+        sink = (1.0 + p.end_margin) * p.plate_length * math.sin(math.radians(p.pitch))
+        check_clear_of_bottom(tank_depth=p.tank_depth, length=p.plate_length, sink=sink,
+                              spacing=p.spacing)
+
+    def build(self, p: FlatPlateParams, solver: SolverSettings) -> SceneDescription:
+        return build_flat_plate(p, solver)

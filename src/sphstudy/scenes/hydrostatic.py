@@ -7,11 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import spec
+from ..fields import ConfigError, spec
 from ..geometry import lattice_block, wall_layers, wall_shell
-from .base import GaugeSpec, SceneDescription, SegmentSpec, frozen_array
-
-G = 9.81
+from .base import GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -27,23 +25,8 @@ class HydrostaticParams:
     segment_length: float = spec(0.25, "edge of the contact panels tiling the tank bottom", "m",
                                  lo=0.0, hi=100.0, lo_open=True)
 
-    def check(self) -> None:
-        from ..config import ConfigError
-        if self.depth / self.spacing < 4 or self.width / self.spacing < 4:
-            raise ConfigError(f"field 'spacing' = {self.spacing!r}: must resolve depth and width "
-                              f"with at least 4 particles, i.e. <= {min(self.depth, self.width) / 4} m")
-        # the lattice rounds to whole particles: a spacing that does not divide the tank
-        # moves the free surface off `depth` (and the reference with it), e.g. 0.0167 m
-        # fills 60 rows = 1.002 m and the 0.25 m gauge reads 0.8 % high
-        for name in ("depth", "width"):
-            n = getattr(self, name) / self.spacing
-            if abs(n - round(n)) > 1e-6 * n:
-                raise ConfigError(f"field 'spacing' = {self.spacing!r}: must divide {name} = "
-                                  f"{getattr(self, name)} m into whole particles, e.g. "
-                                  f"{getattr(self, name) / round(n)!r} m ({round(n)} particles)")
 
-
-def build_hydrostatic(p: HydrostaticParams, *, h_over_dx: float) -> SceneDescription:
+def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDescription:
     """Tank of width ``width`` filled to ``depth`` with water at rest.
 
     The fluid starts in hydrostatic balance (p = ρ0 g (H − z)), so it only has
@@ -54,6 +37,7 @@ def build_hydrostatic(p: HydrostaticParams, *, h_over_dx: float) -> SceneDescrip
     flow speed u_max = √(2 g H) sets c0 (the free-fall speed over H).
     """
     dx = p.spacing
+    g = solver.gravity
     d = p.dimension
     lo = np.zeros(d)
     hi = np.full(d, p.width)
@@ -61,7 +45,7 @@ def build_hydrostatic(p: HydrostaticParams, *, h_over_dx: float) -> SceneDescrip
     fluid = lattice_block(lo, hi, dx)
     tank_hi = hi.copy()
     tank_hi[-1] = p.depth + 4 * dx
-    layers = wall_layers(h_over_dx * dx, dx)
+    layers = wall_layers(solver.h_factor * dx, dx)
     walls = wall_shell(lo, tank_hi, dx, layers)
     pad = (layers + 1) * dx
     dom_lo = lo - pad
@@ -80,8 +64,8 @@ def build_hydrostatic(p: HydrostaticParams, *, h_over_dx: float) -> SceneDescrip
         fluid_pos=frozen_array(fluid), fluid_vel=frozen_array(np.zeros_like(fluid)),
         fluid_depth=frozen_array(depth), wall_pos=frozen_array(walls),
         domain_lo=frozen_array(dom_lo), domain_hi=frozen_array(dom_hi),
-        u_max=math.sqrt(2 * G * p.depth), end_time=20.0 * math.sqrt(p.depth / G),
-        sample_rate=50.0 / math.sqrt(p.depth / G) / 10.0)
+        u_max=math.sqrt(2 * g * p.depth), end_time=20.0 * math.sqrt(p.depth / g),
+        sample_rate=50.0 / math.sqrt(p.depth / g) / 10.0)
 
 
 def bottom_segments(walls: np.ndarray, width: float, edge: float) -> tuple:
@@ -109,3 +93,29 @@ def bottom_segments(walls: np.ndarray, width: float, edge: float) -> tuple:
                                 center=frozen_array(center), normal=frozen_array(normal),
                                 area=step ** (d - 1)))
     return tuple(segs)
+
+
+class Hydrostatic(Scene):
+    """Still water in a 2D or 3D tank, against ρ0 g depth."""
+
+    name = "hydrostatic"
+    Params = HydrostaticParams
+
+    def check(self, p: HydrostaticParams, solver: SolverSettings) -> None:
+        if solver.gravity <= 0.0:
+            raise ConfigError(f"field 'gravity' = {solver.gravity!r}: this scene is driven by "
+                              f"gravity; must be in (0, 100] m/s^2")
+        if p.depth / p.spacing < 4 or p.width / p.spacing < 4:
+            raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve depth and width "
+                              f"with at least 4 particles, i.e. <= {min(p.depth, p.width) / 4} m")
+        # the lattice rounds to whole particles: a spacing that does not divide the tank
+        # moves the free surface off `depth`, and the reference depth with it
+        for name in ("depth", "width"):
+            n = getattr(p, name) / p.spacing
+            if abs(n - round(n)) > 1e-6 * n:
+                raise ConfigError(f"field 'spacing' = {p.spacing!r}: must divide {name} = "
+                                  f"{getattr(p, name)} m into whole particles, e.g. "
+                                  f"{getattr(p, name) / round(n)!r} m ({round(n)} particles)")
+
+    def build(self, p: HydrostaticParams, solver: SolverSettings) -> SceneDescription:
+        return build_hydrostatic(p, solver)

@@ -16,13 +16,12 @@ from ..config import ConfigError
 from ..geometry import box_particles, lattice_block, wall_shell, whole_spacings
 from .base import GaugeSpec, SegmentSpec, frozen_array
 
-#: Solver settings the plate scenes recommend (used unless set).  α = 0.1 and no tension,
-#: as for the wedge: the spray sheet is a few particles thick and clumps under tension.
-#: Slip walls (wall_alpha = 0): the plate slides past the water at about U, and the
-#: wall–fluid artificial viscosity would drag it with a stress of order α ρ c0 U
-#: (measured on the Smiley plate at b/s = 25: Fx/Fz = −0.145, against −0.09 with slip
-#: walls, where a pressure-only load gives about −tan α = −0.105).
+#: Solver settings the plate scenes recommend (used unless set), and why.
 PLATE_SOLVER_DEFAULTS = {"alpha": 0.1, "cavitation_pressure": 0.0, "wall_alpha": 0.0}
+PLATE_DEFAULTS_WHY = ("α = 0.1 and no tension, as for the wedge: the spray sheet is a few "
+                      "particles thick and clumps under tension; slip walls (wall_alpha = 0): "
+                      "the plate slides past the water at about U, and wall-fluid artificial "
+                      "viscosity would drag it with a stress of order α ρ c0 U")
 
 
 def check_clear_of_bottom(*, tank_depth: float, length: float, sink: float,

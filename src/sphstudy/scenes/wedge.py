@@ -4,28 +4,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 
-from ..config import ConfigError, spec
+from ..fields import ConfigError, spec
 from ..geometry import lattice_block, polygon_layers, wall_layers, wall_shell, whole_spacings
-from .base import BodySpec, GaugeSpec, Motion, SceneDescription, SegmentSpec, frozen_array
-
-G = 9.81
+from .base import BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
 
 
 @dataclass(frozen=True, kw_only=True)
 class WedgeParams:
     """Parameters of the ``wedge2d`` scene (defaults: the paper's 10° wedge at 3 m/s).
 
-    Recommended solver settings (used unless set): α = 0.1, since without density
-    diffusion the first-contact acoustic pulse otherwise grows into particle
-    noise; no tension (cavitation_pressure = 0), since the thin jets would
-    otherwise clump under −1 atm.
+    The scene recommends solver settings (``Wedge.SOLVER_DEFAULTS``, used unless set).
     """
-
-    SOLVER_DEFAULTS: ClassVar[dict] = {"alpha": 0.1, "cavitation_pressure": 0.0}
 
     deadrise: float = spec(10.0, "deadrise angle β", "deg", lo=2.0, hi=45.0)
     velocity: float = spec(3.0, "constant vertical entry speed V", "m/s", lo=0.0, hi=100.0,
@@ -49,20 +41,6 @@ class WedgeParams:
     symmetric: bool = spec(True, "simulate one half with a symmetry plane at x = 0",
                            choices=(True, False))
 
-    def check(self) -> None:
-        if max(self.gauges) >= self.keel_to_chine:
-            raise ConfigError(f"field 'gauges' = {self.gauges!r}: each must be < keel_to_chine"
-                              f" = {self.keel_to_chine} m")
-        if self.keel_to_chine / self.spacing < 20:
-            raise ConfigError(f"field 'spacing' = {self.spacing!r}: must resolve the face with "
-                              f"at least 20 particles, i.e. <= {self.keel_to_chine / 20} m")
-        c_end = self.keel_to_chine * math.cos(math.radians(self.deadrise))
-        sink = (1.0 + self.end_margin) * self.velocity * wagner_chine_time(self)
-        if self.tank_depth * c_end < sink + 4 * self.spacing:
-            raise ConfigError(f"field 'tank_depth' = {self.tank_depth!r}: the keel sinks "
-                              f"{sink:.3g} m by the end, so the wedge would hit the tank bottom; "
-                              f"must be >= {(sink + 4 * self.spacing) / c_end:.3g}")
-
 
 def wagner_chine_time(p: WedgeParams) -> float:
     """Wagner time (s) at which the wetted half-width c = πVt/(2 tan β) reaches the chine."""
@@ -70,7 +48,7 @@ def wagner_chine_time(p: WedgeParams) -> float:
     return 2.0 * p.keel_to_chine * math.cos(beta) * math.tan(beta) / (math.pi * p.velocity)
 
 
-def build_wedge(p: WedgeParams, *, h_over_dx: float) -> SceneDescription:
+def build_wedge(p: WedgeParams, solver: SolverSettings) -> SceneDescription:
     """Rigid wedge descending at constant speed V into water at rest (no gravity needed).
 
     Smallest sufficient domain: the flow is symmetric, so by default one half is
@@ -93,7 +71,7 @@ def build_wedge(p: WedgeParams, *, h_over_dx: float) -> SceneDescription:
     beta = math.radians(p.deadrise)
     c_end = p.keel_to_chine * math.cos(beta)
     chine_z = c_end * math.tan(beta)
-    layers = wall_layers(h_over_dx * dx, dx)
+    layers = wall_layers(solver.h_factor * dx, dx)
     top = chine_z + (layers + 1) * dx
     half = [[0.0, 0.0], [c_end, chine_z], [c_end, top], [0.0, top]]
     if p.symmetric:
@@ -140,3 +118,31 @@ def build_wedge(p: WedgeParams, *, h_over_dx: float) -> SceneDescription:
         bodies=(BodySpec(name="wedge", local=frozen_array(local), position=frozen_array([0, 0]),
                          motion=motion),),
         gauges=tuple(gauges), segments=tuple(segments), ratios=tuple(p.ratios), spray_z=0.0)
+
+
+class Wedge(Scene):
+    """2D rigid wedge entering calm water at constant speed (Battley; paper §5.1), half model."""
+
+    name = "wedge2d"
+    Params = WedgeParams
+    SOLVER_DEFAULTS = {"alpha": 0.1, "cavitation_pressure": 0.0}
+    DEFAULTS_WHY = ("α = 0.1: without density diffusion the first-contact acoustic pulse "
+                    "grows into particle noise; no tension: the thin jets would clump "
+                    "under −1 atm")
+
+    def check(self, p: WedgeParams, solver: SolverSettings) -> None:
+        if max(p.gauges) >= p.keel_to_chine:
+            raise ConfigError(f"field 'gauges' = {p.gauges!r}: each must be < keel_to_chine"
+                              f" = {p.keel_to_chine} m")
+        if p.keel_to_chine / p.spacing < 20:
+            raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve the face with "
+                              f"at least 20 particles, i.e. <= {p.keel_to_chine / 20} m")
+        c_end = p.keel_to_chine * math.cos(math.radians(p.deadrise))
+        sink = (1.0 + p.end_margin) * p.velocity * wagner_chine_time(p)
+        if p.tank_depth * c_end < sink + 4 * p.spacing:
+            raise ConfigError(f"field 'tank_depth' = {p.tank_depth!r}: the keel sinks "
+                              f"{sink:.3g} m by the end, so the wedge would hit the tank bottom; "
+                              f"must be >= {(sink + 4 * p.spacing) / c_end:.3g}")
+
+    def build(self, p: WedgeParams, solver: SolverSettings) -> SceneDescription:
+        return build_wedge(p, solver)
