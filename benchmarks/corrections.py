@@ -19,12 +19,11 @@ from pathlib import Path
 import numba
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from physics.helpers import kernel_average, simulation  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from tests.physics.helpers import kernel_average, simulation  # noqa: E402
 
+from sphstudy.state import CORRECTION_NAMES as CORRECTIONS  # noqa: E402
 from sphstudy.theory import MARTIN_MOYCE_FRONT, dam_break_time  # noqa: E402
-
-CORRECTIONS = ("none", "shepard", "rusanov", "delta")
 RESULTS = Path(__file__).parent / "results" / "corrections.json"
 A, G = 0.25, 9.81
 

@@ -15,6 +15,7 @@ import pandas as pd  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from . import theory  # noqa: E402
+from .evidence.tables import ladder_series  # noqa: E402
 from .output import atomic_output  # noqa: E402
 from .scenes import get_scene  # noqa: E402
 
@@ -138,7 +139,6 @@ def plot_cost_vs_error(table: pd.DataFrame, out: str | Path) -> Path:
     Logvinovich, Wagner] band over the wetting phase, and the |P2 peak error| (Π = 2, raw)."""
     from matplotlib.ticker import NullFormatter
 
-    from .evidence import ladder_series
     panels = (("force_l2_wagner", "force L2 error vs Wagner", "vertical force, wetting phase"),
               ("force_band", "distance to [MLM, Wagner] band", "vertical force, wetting phase"),
               ("P2_peak_raw", "|P2 peak error| vs Zhao–Faltinsen", "P2, Π = 2, raw"))

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sphstudy.config import ConfigError, make_run_config
+from sphstudy.state import CORRECTION_NAMES
 from sphstudy.theory import (MARTIN_MOYCE_FRONT, MARTIN_MOYCE_GATE_DELAY, dam_break_time,
                              hydrostatic_pressure)
 
@@ -17,6 +18,7 @@ from .helpers import kernel_average, simulation
 A = 0.25
 G = 9.81
 T_GATE = np.linspace(1.0, 2.5, 7)      # Martin & Moyce times of the gate-corrected check
+CORRECTED = [c for c in CORRECTION_NAMES if c != "none"]   # every correction of the table
 
 
 def pressure_noise(sim, scale):
@@ -30,7 +32,7 @@ def dam_breaks():
     out = {}
     # the data's own times, and the model times T − ΔT whose data times T span the window
     T = np.union1d([1.219, 1.997, 2.547], T_GATE - MARTIN_MOYCE_GATE_DELAY)
-    for corr in ("none", "shepard", "rusanov", "delta"):
+    for corr in CORRECTION_NAMES:
         sim = simulation("dam_break", column_width=A, column_height=2 * A, tank_length=5 * A,
                          tank_height=3 * A, spacing=A / 40, correction=corr)
         fronts = []
@@ -43,7 +45,7 @@ def dam_breaks():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("corr", ["shepard", "rusanov", "delta"])
+@pytest.mark.parametrize("corr", CORRECTED)
 def test_correction_cuts_noise_and_keeps_the_front(dam_breaks, corr):
     T, out = dam_breaks
     noise_none, fronts_none, mass_none = out["none"]
@@ -62,7 +64,7 @@ def test_correction_cuts_noise_and_keeps_the_front(dam_breaks, corr):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("corr", ["shepard", "rusanov", "delta"])
+@pytest.mark.parametrize("corr", CORRECTED)
 def test_hydrostatic_tank_with_correction(corr):
     # same criteria as the engine core: 1 % below 3h, 0.2 % of ρ g H above; measured
     # shepard 0.55 % / 0.09 %, delta 0.84 % / 0.1 %, rusanov < 0.8 % / 0.19 % (δ-SPH and

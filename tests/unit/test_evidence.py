@@ -1,22 +1,47 @@
-"""The evidence helpers: stress cases, their classification, and the ladder statistics."""
+"""The evidence helpers: the plan of runs from config/evidence.yaml, stress cases and their
+classification, and the ladder statistics."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
+import yaml
 
 from sphstudy import evidence
 from sphstudy.config import make_run_config
 from sphstudy.scenes import build_scene
 from sphstudy.solver import acoustic_time_step
+from sphstudy.state import CORRECTION_NAMES
+
+GRIDS = yaml.safe_load((Path(__file__).parents[2] / "config" / "evidence.yaml").read_text())
+STRESS = GRIDS["stress"]
+
+
+def test_the_plan_has_one_unique_run_per_committed_table_row():
+    runs = evidence.plan(GRIDS)
+    assert len({(r.experiment, r.run_id) for r in runs}) == len(runs)
+    tables = Path(__file__).parents[2] / "docs" / "evidence"
+    for experiment, table in evidence.TABLES.items():
+        mine = [r for r in runs if r.experiment == experiment]
+        rows = len(pd.read_csv(tables / table))
+        # one row per run, the stress groups one row per case of their sweep
+        expected = (len(mine) if experiment != "stress"
+                    else len(evidence.stress_cases(STRESS, CORRECTION_NAMES)))
+        assert rows == expected, experiment
+
+
+def test_the_plan_refuses_a_correction_outside_the_code_table():
+    with pytest.raises(ValueError, match="'corrections'"):
+        evidence.plan({"dam_break_ladder": [{"corrections": ["xsph"], "resolutions": [10]}]})
 
 
 def test_the_stress_map_has_at_least_60_runs_and_every_correction():
-    cases = evidence.stress_cases()
+    cases = evidence.stress_cases(STRESS, CORRECTION_NAMES)
     assert len(cases) >= 60 and len({c.case_id for c in cases}) == len(cases)
-    for corr in evidence.CORRECTIONS:
+    for corr in CORRECTION_NAMES:
         mine = [c for c in cases if c.correction == corr]
         assert {c.sweep for c in mine} == {"c0_factor", "alpha", "speed", "resolution"}
         cfl = {c.cfl for c in mine}
@@ -29,15 +54,15 @@ def test_the_stress_map_has_at_least_60_runs_and_every_correction():
 
 
 def test_stress_settings_sample_no_faster_than_the_acoustic_step_and_keep_the_sink_ratio():
-    cases = evidence.stress_cases(["none"])
+    cases = evidence.stress_cases(STRESS, ["none"])
     for case in (max(cases, key=lambda c: c.cfl / c.c0_factor),
                  [c for c in cases if c.scene == "flat_plate2d"][-1]):
-        s = evidence.stress_settings(case)
+        s = evidence.stress_settings(case, STRESS)
         cfg = make_run_config(case.scene, dict(s))
         scene = build_scene(case.scene, cfg.params, cfg.solver)
         dt = acoustic_time_step(cfg.solver, scene)
         assert 1.0 / s["sample_rate"] >= dt * (1 - 1e-12)
-    plate = evidence.stress_settings([c for c in cases if c.scene == "flat_plate2d"][-1])
+    plate = evidence.stress_settings([c for c in cases if c.scene == "flat_plate2d"][-1], STRESS)
     assert math.isclose(plate["vz"] / plate["vx"], 1.77 / 13.35)
     assert math.isclose(math.hypot(plate["vx"], plate["vz"]), 60.0)
 
@@ -59,15 +84,15 @@ def test_nan_is_allowed_only_in_a_dry_gauge():
 
 
 def test_a_stress_run_is_classified_by_the_engine():
-    cases = {c.case_id: c for c in evidence.stress_cases(["none"])}
+    cases = {c.case_id: c for c in evidence.stress_cases(STRESS, ["none"])}
     unstable = evidence.stress_row(
-        cases["wedge2d_none_c0_factor_cfl1.5_c0f40_a0.1_v3_r0.02"], threads=1)
+        cases["wedge2d_none_c0_factor_cfl1.5_c0f40_a0.1_v3_r0.02"], STRESS, threads=1)
     # CFL 1.5 is far beyond the acoustic limit: the engine stops it within the first
     # milliseconds and says why (measured: kinetic-energy blow-up at step 23)
     assert unstable["status"] == "unstable" and unstable["criterion"]
     assert unstable["step"] > 0 and unstable["particles"]
     stable = evidence.stress_row(cases["wedge2d_none_c0_factor_cfl0.6_c0f3_a0.1_v3_r0.02"],
-                                 threads=1)
+                                 STRESS, threads=1)
     assert stable["status"] == "stable" and stable["criterion"] == ""
     assert stable["max_speed"] < 30.0                 # jet ≈ 2 × the 26.7 m/s root speed
 
@@ -146,14 +171,6 @@ def test_still_tank_rung_records_its_sound_speed():
                                    c0_factor=20.0)
     assert row["c0_factor"] == 20.0 and math.isclose(row["c0"], 20.0 * math.sqrt(2 * 9.81))
     assert all(np.isfinite(row[f"tait_error_pi{k}"]) for k in (1, 2))
-
-
-def test_replace_rows_keeps_other_cases_and_takes_the_new_ones():
-    old = pd.DataFrame({"dx": [1.0, 1.0, 2.0], "corr": ["a", "b", "a"], "e": [1, 2, 3]})
-    new = pd.DataFrame({"dx": [1.0, 3.0], "corr": ["b", "a"], "e": [20, 40]})
-    out = evidence.replace_rows(old, new, ["dx", "corr"])
-    assert out.to_dict("list") == {"dx": [1.0, 2.0, 1.0, 3.0], "corr": ["a", "a", "b", "a"],
-                                   "e": [1, 3, 20, 40]}
 
 
 def test_ideal_gauge_error_is_the_root_peak_for_a_point_gauge():

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 import yaml
@@ -59,7 +60,6 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
     ({"ratios": []}, "ratios"),
     ({"ratios": [0.5, 2]}, "ratios"),
     ({"corrections": ["none", "xsph"]}, "correction"),
-    ({"evidence": {"corrections": ["xsph"]}}, "evidence"),
 ])
 def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, changes, key):
     tmp = _copy_workflow(tmp_path)
@@ -69,6 +69,46 @@ def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, changes, key):
     text = proc.stdout + proc.stderr
     assert f"'{key}'" in text or f"['{key}']" in text, text[-2000:]
     assert not (tmp / "results").exists()
+
+
+def test_bad_evidence_grid_fails_before_any_job_naming_the_key(tmp_path):
+    tmp = _copy_workflow(tmp_path)
+    grids = yaml.safe_load((tmp / "config" / "evidence.yaml").read_text())
+    grids["wedge_ladder"][0]["corrections"] = ["none", "xsph"]
+    (tmp / "config" / "bad_evidence.yaml").write_text(yaml.safe_dump(grids))
+    proc = _snakemake(tmp, "-n", "evidence", "--config",
+                      "evidence_config=config/bad_evidence.yaml", check=False)
+    assert proc.returncode != 0 and "'corrections'" in proc.stdout + proc.stderr
+    grids["wedge_ladder"][0] = {"spacing": [0.01]}                  # misspelt key
+    (tmp / "config" / "bad_evidence.yaml").write_text(yaml.safe_dump(grids))
+    proc = _snakemake(tmp, "-n", "evidence", "--config",
+                      "evidence_config=config/bad_evidence.yaml", check=False)
+    assert proc.returncode != 0 and "'spacing'" in proc.stdout + proc.stderr
+
+
+@pytest.mark.slow
+def test_evidence_is_one_job_per_run_concatenated_in_plan_order(tmp_path):
+    # a tiny grid (about half a minute): two wedge rungs, one dam-break rung, one
+    # correction's stress map at one point per axis
+    tmp = _copy_workflow(tmp_path)
+    shutil.copy(ROOT / "tests" / "workflow" / "evidence_tiny.yaml", tmp / "config")
+    run = _snakemake(tmp, "--cores", "2", "evidence", "--config",
+                     "evidence_config=config/evidence_tiny.yaml")
+    text = run.stdout + run.stderr
+    assert "evidence_run" in text and text.count("rule evidence_run") == 2 + 1 + 4
+    out = tmp / "results" / "evidence_tiny"
+    ladder = pd.read_csv(out / "cost_vs_error.csv")
+    assert list(ladder.spacing_m) == [0.03, 0.025] and set(ladder.series) == {"rusanov"}
+    assert len(pd.read_csv(out / "dam_break_ladder.csv")) == 1
+    stress = pd.read_csv(out / "stability.csv")
+    assert list(stress.sweep) == ["c0_factor", "alpha", "speed", "speed", "resolution"]
+    assert (stress.status == "stable").all()
+    for png in ("cost_vs_error.png", "stability.png"):
+        assert (out / png).stat().st_size > 10_000
+    # nothing left to do: a second call runs no job
+    again = _snakemake(tmp, "-n", "--cores", "2", "evidence", "--config",
+                       "evidence_config=config/evidence_tiny.yaml")
+    assert "Nothing to be done" in again.stdout + again.stderr
 
 
 @pytest.mark.slow

@@ -1,50 +1,75 @@
-# Evidence (not part of `rule all`; run `snakemake --cores 2 evidence`): the wedge's
-# run time against error over a resolution ladder × corrections, and the stability
-# stress map.  Settings under `evidence:` in the config, defaults below.
-EVIDENCE = {"spacings": [0.01, 0.008, 0.006, 0.004],
-            "hydrostatic_resolutions": [20, 40, 60, 80], "dam_break_resolutions": [20, 40, 80],
-            "corrections": ["none", "shepard", "rusanov", "delta"], "threads": 2,
-            **config.get("evidence", {})}
+# Evidence (not part of `rule all`; run `snakemake --cores 2 evidence`): the experiments
+# behind docs/accuracy.md, with their grids in config/evidence.yaml (another file with
+# `--config evidence_config=FILE`).  One job per run of the plan (sphstudy.evidence.plan);
+# each experiment's rows are concatenated in plan order into its table.
+import yaml
+
+from sphstudy.evidence import TABLES, plan
+
+EVIDENCE_FILE = config.get("evidence_config", "config/evidence.yaml")
+with open(EVIDENCE_FILE) as _fh:
+    EVIDENCE = yaml.safe_load(_fh)
+validate(EVIDENCE, "../schemas/evidence.schema.yaml")
+try:
+    EVIDENCE_RUNS = plan(EVIDENCE)
+except ValueError as exc:
+    raise ValueError(f"invalid evidence config {EVIDENCE_FILE}: {exc}") from None
+EV_RUN = {(r.experiment, r.run_id): r for r in EVIDENCE_RUNS}
+EV_TABLES, EV_RUNS = EVIDENCE["tables"], EVIDENCE["runs"]
+EV_EXPERIMENTS = [e for e in TABLES if any(r.experiment == e for r in EVIDENCE_RUNS)]
+EV_TABLE_OF = {TABLES[e].removesuffix(".csv"): e for e in EV_EXPERIMENTS}
+EV_PLOTS = {"wedge_ladder": "cost_vs_error", "stress": "stability"}
 
 
 rule evidence:
     input:
-        f"{OUT}/evidence/cost_vs_error.csv",
-        f"{OUT}/evidence/stability.csv",
+        [f"{EV_TABLES}/{TABLES[e]}" for e in EV_EXPERIMENTS],
+        [f"{EV_TABLES}/{EV_PLOTS[e]}.png" for e in EV_EXPERIMENTS if e in EV_PLOTS],
 
 
-rule cost_vs_error:
+rule evidence_run:
     output:
-        table=f"{OUT}/evidence/cost_vs_error.csv",
-        hydrostatic=f"{OUT}/evidence/hydrostatic_ladder.csv",
-        dam_break=f"{OUT}/evidence/dam_break_ladder.csv",
-        plot=report(f"{OUT}/evidence/cost_vs_error.png",
-                    caption="../report/cost_vs_error.rst", category="evidence"),
+        f"{EV_RUNS}/{{experiment}}/{{run_id}}.csv",
     params:
-        spacings=EVIDENCE["spacings"],
-        hydrostatic_resolutions=EVIDENCE["hydrostatic_resolutions"],
-        dam_break_resolutions=EVIDENCE["dam_break_resolutions"],
-        corrections=EVIDENCE["corrections"],
+        settings=lambda w: EV_RUN[(w.experiment, w.run_id)].settings,
+        grids=EVIDENCE,
     threads: EVIDENCE["threads"]
     log:
-        f"{OUT}/logs/evidence/cost_vs_error.log",
+        f"{OUT}/logs/evidence/{{experiment}}/{{run_id}}.log",
     conda:
         "../envs/sphstudy.yaml"
     script:
-        "../scripts/cost_vs_error.py"
+        "../scripts/evidence_run.py"
 
 
-rule stability:
+rule evidence_table:
+    input:
+        lambda w: [f"{EV_RUNS}/{EV_TABLE_OF[w.table]}/{r.run_id}.csv" for r in EVIDENCE_RUNS
+                   if r.experiment == EV_TABLE_OF[w.table]],
     output:
-        table=f"{OUT}/evidence/stability.csv",
-        plot=report(f"{OUT}/evidence/stability.png", caption="../report/stability.rst",
-                    category="evidence"),
+        f"{EV_TABLES}/{{table}}.csv",
+    wildcard_constraints:
+        table="|".join(EV_TABLE_OF) or "none",
     params:
-        corrections=EVIDENCE["corrections"],
-    threads: EVIDENCE["threads"]
+        experiment=lambda w: EV_TABLE_OF[w.table],
     log:
-        f"{OUT}/logs/evidence/stability.log",
+        f"{OUT}/logs/evidence/{{table}}.log",
     conda:
         "../envs/sphstudy.yaml"
     script:
-        "../scripts/stability.py"
+        "../scripts/evidence_table.py"
+
+
+rule evidence_plot:
+    input:
+        f"{EV_TABLES}/{{plot}}.csv",
+    output:
+        report(f"{EV_TABLES}/{{plot}}.png", caption="../report/{plot}.rst", category="evidence"),
+    wildcard_constraints:
+        plot="cost_vs_error|stability",
+    log:
+        f"{OUT}/logs/evidence/{{plot}}_plot.log",
+    conda:
+        "../envs/sphstudy.yaml"
+    script:
+        "../scripts/evidence_plot.py"

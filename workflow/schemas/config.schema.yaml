@@ -7,33 +7,9 @@ type: object
 required: [out, threads, checkpoint_every, scenes, corrections, ratios, filters, report, peaks]
 additionalProperties: false
 properties:
-  evidence:
-    type: object
-    additionalProperties: false
-    description: settings of the evidence rules (cost_vs_error, stability); not run by `all`
-    properties:
-      spacings:
-        type: array
-        minItems: 2
-        items: {type: number, exclusiveMinimum: 0}
-        description: wedge spacings of the cost-vs-error ladder, m
-      hydrostatic_resolutions:
-        type: array
-        minItems: 1
-        items: {type: integer, minimum: 4}
-        description: particles over the depth H = 1 m of the still-tank gauge ladder
-      dam_break_resolutions:
-        type: array
-        minItems: 1
-        items: {type: integer, minimum: 4}
-        description: particles over the column width a = 0.25 m of the dam-break front ladder
-      corrections:
-        type: array
-        minItems: 1
-        items: {enum: [none, shepard, rusanov, delta]}
-      threads:
-        type: integer
-        minimum: 1
+  evidence_config:
+    type: string
+    description: grids of the `evidence` target (default config/evidence.yaml)
   out:
     type: string
     description: folder for all results

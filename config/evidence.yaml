@@ -1,0 +1,62 @@
+# The grids of the experiments behind docs/accuracy.md (`snakemake --cores 2 evidence`,
+# checked against workflow/schemas/evidence.schema.yaml).  One job per run; each
+# experiment's rows are concatenated in this order into docs/evidence/<table>.
+# `corrections` may be left out: then every correction of the code table runs.
+threads: 2
+tables: docs/evidence             # where the tables and plots go (committed)
+runs: results/evidence/runs       # one row file per job (not committed)
+
+# cost against error: the 10° wedge at 3 m/s to 20 ms, Π = 2 peaks and force
+# (cost_vs_error.csv, cost_vs_error.png)
+wedge_ladder:
+  - spacings: [0.01, 0.008, 0.006, 0.004]
+  - {corrections: [delta], spacings: [0.003]}
+  - {corrections: [rusanov], spacings: [0.003, 0.0025, 0.002, 0.0015]}
+  - {corrections: [rusanov], rusanov_eps: 1.0, spacings: [0.004, 0.003, 0.0025, 0.002, 0.0015]}
+
+# the still 2D tank (H = 1 m, 20 sqrt(H/g)), particles over H (hydrostatic_ladder.csv)
+hydrostatic_ladder:
+  - {resolutions: [20, 40, 60, 80], c0_factor: 10}
+  - {resolutions: [80], c0_factor: 20}
+
+# the Martin & Moyce dam break (a = 0.25 m), particles over a (dam_break_ladder.csv)
+dam_break_ladder:
+  - resolutions: [20, 40, 80]
+
+# the wedge at the scene's defaults, and the quick 2 mm wedge (wedge_coarse.csv)
+wedge_coarse:
+  - {correction: delta}
+  - {correction: rusanov}
+  - {correction: rusanov, spacing: 0.002, tank_half_width: 1.5, tank_depth: 1.0}
+  - {correction: rusanov, spacing: 0.002, tank_half_width: 1.5, tank_depth: 1.0, end_time: 0.02}
+
+# one run's luck: the same wedge at sample rates a few parts in 1e4 apart (wedge_spread.csv)
+wedge_spread:
+  - {correction: rusanov, spacing: 0.002, tank_half_width: 1.5, tank_depth: 1.0, end_time: 0.02,
+     rates: [20000, 19990, 20010, 19980, 20020]}
+  - {correction: rusanov, spacing: 0.004, end_time: 0.02, rates: [20000, 19990, 20010, 19980, 20020]}
+  - {correction: rusanov, spacing: 0.003, tank_half_width: 1.5, tank_depth: 1.0, end_time: 0.02,
+     rates: [20000, 19990, 20010, 19980, 20020]}
+  - {correction: rusanov, spacing: 0.003, end_time: 0.02, rates: [19990, 20010]}
+  - {correction: rusanov, rusanov_eps: 1.0, spacing: 0.002, tank_half_width: 1.5,
+     tank_depth: 1.0, end_time: 0.02, rates: [20000, 19990, 20010]}
+
+# where the wedge's pressure peak runs against Wagner's c(t) (wedge_root.csv)
+wedge_root:
+  - {spacings: [0.008, 0.006, 0.004, 0.003, 0.002]}
+  - {spacings: [0.004], h_factors: [1.2, 2.0]}
+
+# the stability stress map (stability.csv, stability.png): CFL against each axis
+stress:
+  base:
+    wedge2d: {spacing: 0.02, velocity: 3.0}
+    flat_plate2d: {b_over_s: 10}
+  plate_sink: {vz: 1.77, vx: 13.35}  # the plate keeps Smiley run 4's vz / vx at any speed
+  samples: 100                     # samples per run
+  cfl: [0.1, 0.3, 0.6, 1.0, 1.5]   # against c0 / u_max
+  cfl_sweeps: [0.2, 0.6, 1.0]      # against the other axes
+  c0_factor: [3.0, 6.0, 10.0, 20.0, 40.0]
+  alpha: [0.0, 0.02, 0.05, 0.1, 0.2]
+  wedge_speed: [1.0, 3.0, 10.0, 20.0, 30.0]
+  plate_speed: [5.0, 13.47, 30.0, 60.0]
+  wedge_spacing: [0.03, 0.02, 0.015]
