@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .config import SolverConfig
 from .fields import ConfigError, describe
-from .scenes import SCENES, get_scene
+from .scenes import SCENES, get_scene, import_scene_module
 
 
 def _parse_sets(items: list[str]) -> dict[str, str]:
@@ -21,11 +21,17 @@ def _parse_sets(items: list[str]) -> dict[str, str]:
     return out
 
 
+def _import(args) -> None:
+    for name in args.imports:
+        import_scene_module(name)
+
+
 def _cmd_run(args) -> int:
     from .config import make_run_config
     from .output import write_netcdf, write_vtk
     from .run import run
 
+    _import(args)
     if not args.out.endswith(".nc"):
         raise ConfigError(f"field 'out' = {args.out!r}: must be a path ending in .nc")
     overrides = _parse_sets(args.set)
@@ -48,6 +54,7 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_scenes(args) -> int:
+    _import(args)
     if args.describe is None:
         for name, scene in sorted(SCENES.items()):
             print(f"{name:14s} {scene.summary}")
@@ -87,8 +94,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_run.add_argument("--resume", action="store_true",
                        help="continue from --checkpoint if it exists (bitwise, same threads)")
     p_run.set_defaults(func=_cmd_run)
+    p_run.add_argument("--import", dest="imports", action="append", default=[],
+                       metavar="MODULE", help="import a module or .py file that registers "
+                       "scenes (sphstudy.scenes.register) first (repeatable)")
     p_sc = sub.add_parser("scenes", help="list scenes or describe one")
     p_sc.add_argument("--describe", metavar="NAME")
+    p_sc.add_argument("--import", dest="imports", action="append", default=[], metavar="MODULE",
+                      help="import a module or .py file that registers scenes first")
     p_sc.set_defaults(func=_cmd_scenes)
     return parser
 

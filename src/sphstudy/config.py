@@ -27,16 +27,15 @@ __all__ = ["ConfigError", "RunConfig", "SolverConfig", "describe", "make_run_con
 class SolverConfig:
     """Numerical settings of the SPH solver (scene-independent)."""
 
-    # h/Δx = 1.5 by default: on the initial square lattice the Wendland C2 gradient
-    # moment Σ V r ⊗ ∇W is within 0.3 % of the identity (2.6 % off at 1.3), which
-    # sets the pressure bias of a settled tank
+    # h/Δx = 1.5: the Wendland C2 gradient moment Σ V r ⊗ ∇W on the initial lattice is close
+    # to the identity there, and it sets the pressure bias of a settled tank (docs/accuracy.md)
     h_factor: float = spec(1.5, "smoothing length over particle spacing h/Δx", lo=1.0, hi=2.5)
     cfl: float = spec(0.2, "Courant number of the time step", lo=0.0, hi=1.5, lo_open=True)
     alpha: float = spec(0.02, "Monaghan artificial viscosity α (0.1: impact runs without "
                         "density diffusion stay stable)", lo=0.0, hi=1.0)
     # a body sliding past the water at U drags it through the viscous term with a stress of
-    # order α ρ c0 U (400 kPa for the Smiley plate at α = 0.1); walls are slip walls in the
-    # inviscid model, so scenes with fast tangential motion set wall_alpha = 0
+    # order α ρ c0 U; walls are slip walls in the inviscid model, so scenes with fast
+    # tangential motion set wall_alpha = 0
     wall_alpha: float | None = spec(None, "artificial viscosity α between fluid and wall/body "
                                     "particles; empty: same as alpha; 0: slip walls",
                                     lo=0.0, hi=1.0, optional=True)
@@ -69,19 +68,17 @@ class SolverConfig:
                                lo_open=True)
     dt_floor_ratio: float = spec(1e-3, "run stops if Δt < this × CFL h / c0", lo=0.0, hi=1.0,
                                  lo_open=True)
-    # Σ_b V_b W_ib at a flat wall (h = 1.5 Δx): 0.25 for the first fluid layer, 0.5 on
-    # the wall surface, 0.75 on the first wall layer, 0.91 one spacing past the surface;
-    # healthy runs of every scene peak at 0.44-0.61 (the 3D plate's edge at the symmetry
-    # plane), so 0.8 flags a particle that has passed the first wall layer
+    # Σ_b V_b W_ib at a flat wall (h = 1.5 Δx) rises from about 0.25 at the first fluid layer
+    # through 0.5 on the wall surface to 0.75 at the first wall layer; 0.8 flags a particle
+    # that has passed the first wall layer (healthy runs' peaks: docs/accuracy.md)
     wall_sum_limit: float = spec(0.8, "run stops if a fluid particle's wall kernel sum "
                                  "Σ_b V_b W_ib exceeds this (the particle is inside a wall or "
                                  "body)", lo=0.5, hi=10.0, lo_open=True)
     speed_limit: float = spec(1.0, "run stops if a fluid particle is faster than this × c0 "
                               "(weak compressibility needs Mach ≪ 1)", lo=0.0, hi=100.0,
                               lo_open=True)
-    # measured peak (E_k − slack) / supplied: 0.46-0.67 for the impact scenes, 0.97-1.0 for
-    # the dam break (its walls are not exactly energy-conserving), 1.7-5 for the stress-map
-    # runs whose wedge force came out 2-28 × Wagner's while no other criterion fired
+    # healthy runs stay below 1 (the dam break's walls come closest), runs that blew up
+    # without tripping any other criterion lie well above 1.25 (docs/accuracy.md)
     energy_limit: float = spec(1.25, "run stops if the fluid's kinetic energy exceeds this × "
                                "the energy supplied to it (initial kinetic energy, work of "
                                "moving walls and bodies, potential and elastic energy "

@@ -23,7 +23,7 @@ from .config import ConfigError, RunConfig, make_run_config
 from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
 from ._version import __version__
 from .output import atomic_output, scene_params, write_netcdf
-from .scenes import SCENES, get_scene
+from .scenes import SCENES, get_scene, import_scene_module
 
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
 
@@ -59,8 +59,19 @@ def parse_filter(name: str) -> tuple[str, float]:
     return "raw", 0.0
 
 
+def import_study_scenes(study: dict) -> None:
+    """Import the study's ``scene_modules`` (modules or ``.py`` files that register scenes
+    with :func:`sphstudy.scenes.register`), so that its scenes are known in this process."""
+    for name in study.get("scene_modules", []):
+        import_scene_module(str(name))
+
+
 def study_runs(study: dict) -> list[StudyRun]:
-    """The solver runs of ``study`` (scene × resolution × correction), in a stable order."""
+    """The solver runs of ``study`` (scene × resolution × correction), in a stable order.
+
+    Imports the study's ``scene_modules`` first (every entry point of a study job passes
+    through here)."""
+    import_study_scenes(study)
     return [StudyRun(scene=scene, resolution=float(res), correction=corr)
             for scene, spec_ in study["scenes"].items()
             for res in spec_["resolutions"] for corr in study["corrections"]]
@@ -97,6 +108,7 @@ def check_study(study: dict) -> list[StudyRun]:
     physics: known scenes, a non-empty Π list with Π ≥ 1, known corrections
     and filters, and every run's full config through :mod:`sphstudy.config`.
     """
+    import_study_scenes(study)
     for scene in study["scenes"]:
         if scene not in SCENES:
             raise ConfigError(f"field 'scenes' has {scene!r}: must be one of "
@@ -273,6 +285,7 @@ def warm_up(study: dict, *, threads: int) -> list[str]:
     from .run import run as run_scene
 
     done = []
+    import_study_scenes(study)
     for scene, spec_ in study["scenes"].items():
         key = get_scene(scene).RESOLUTION
         coarse = get_scene(scene).coarsest(spec_["resolutions"])

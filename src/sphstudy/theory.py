@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 #: Martin & Moyce (1952), n² = 2 column (height 2a): surge front Z = x/a against
-#: T = t √(2g/a), digitised (shared/reference/README.md §4).
+#: T = t √(2g/a), digitised (docs/reference.md §4).
 MARTIN_MOYCE_FRONT = np.array([
     (0.832, 1.217), (1.219, 1.474), (1.997, 2.292), (2.547, 2.995), (3.345, 4.134),
     (4.034, 4.944), (4.418, 5.881), (5.091, 6.980), (5.685, 7.945), (6.306, 8.966),
@@ -143,14 +143,14 @@ def wagner_gauge_peak(x_gauge: float, hg: float, deadrise_deg: float, velocity: 
 def mlm_peak_pressure(deadrise_deg: float, velocity: float, *, rho0: float = 1000.0) -> float:
     """Modified Logvinovich model peak ½ρV² [π²/(4 sin²β) − sin²β], Pa (Korobkin 2004).
 
-    Cp = 81.80 at 10° (derived in the reference notes; the published form is recalled).
+    Cp = 81.80 at 10° (derived in docs/reference.md §1; the published form is recalled).
     """
     sb = np.sin(np.radians(deadrise_deg))
     return 0.5 * rho0 * velocity ** 2 * (np.pi ** 2 / (4.0 * sb * sb) - sb * sb)
 
 
 #: F / (ρ V³ t) of the modified Logvinovich model relative to Wagner's at 10° deadrise
-#: (209.3 / 249.3, reference notes §1); the nonlinear force lies between the two.
+#: (209.3 / 249.3, docs/reference.md §1); the nonlinear force lies between the two.
 MLM_FORCE_RATIO_10DEG = 209.3 / 249.3
 
 #: Zhao & Faltinsen (1993) similarity solution, 10° deadrise: peak Cp (recalled; treat Wagner

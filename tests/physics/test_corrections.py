@@ -91,19 +91,26 @@ def test_bad_correction_settings(key, value, field):
         make_run_config("dam_break", {key: value})
 
 
+#: the compiler the golden state was recorded with: results are bitwise reproducible for a
+#: given numba/llvmlite pair (stable counting sort, exact reductions), not across pairs
+GOLDEN_COMPILER = {"numba": "0.68.1", "llvmlite": "0.50.0"}
+
+
 def test_none_is_bitwise_the_engine_before_corrections():
     """The dam break (Δx = 12.5 mm) to t = 0.05 s with correction "none" hashes to the value
     recorded with the engine of commit b06c2b3, before any correction code existed.
 
     Results do not depend on the thread count (stable counting sort, exact min/max
-    reductions) but can on the compiler: the hash is checked for the numba release
-    it was recorded with.
+    reductions) but can on the compiler: the hash is checked for the numba and llvmlite
+    releases it was recorded with (GOLDEN_COMPILER), and the skip says which differ.
     """
     import hashlib
 
+    import llvmlite
     import numba
-    if numba.__version__ != "0.68.1":
-        pytest.skip(f"golden hash recorded with numba 0.68.1, not {numba.__version__}")
+    found = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
+    if found != GOLDEN_COMPILER:
+        pytest.skip(f"golden hash recorded with {GOLDEN_COMPILER}, this is {found}")
     sim = simulation("dam_break", spacing=0.0125)
     sim.advance_to(0.05)
     f = sim.fluid

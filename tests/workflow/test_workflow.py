@@ -16,7 +16,7 @@ SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
 def _copy_workflow(tmp: Path) -> Path:
-    for name in ("Snakefile", "config", "workflow"):
+    for name in ("Snakefile", "config", "workflow", "examples"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
     return tmp
@@ -50,6 +50,14 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
     assert "Congratulations" in lint.stdout + lint.stderr
     for cfg in ("config.yaml", "quick.yaml", "paper.yaml"):
         _snakemake(tmp, "-n", "--cores", "2", "--configfile", f"config/{cfg}")
+    # a scene registered by a user module takes part like a built-in one
+    user = _write_config(tmp, "user.yaml", scene_modules=["examples/user_scene.py"],
+                         scenes={"step_tank": {"resolutions": [0.05, 0.04],
+                                               "params": {"end_time": 0.1}}},
+                         report={"ratio": 1, "filter": "raw", "gauges": {"step_tank": ["ABOVE"]},
+                                 "snapshot_time": {"step_tank": 0.05}})
+    dry = _snakemake(tmp, "-n", "--cores", "2", "--configfile", user).stdout
+    assert "step_tank/runs/spacing0.04_none.nc" in dry
     # the evidence rules are not part of `all`; they run by name
     dry = _snakemake(tmp, "-n", "--cores", "2", "evidence").stdout
     assert "cost_vs_error" in dry and "stability" in dry

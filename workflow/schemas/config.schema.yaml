@@ -7,6 +7,10 @@ type: object
 required: [out, threads, checkpoint_every, scenes, corrections, ratios, filters, report, peaks]
 additionalProperties: false
 properties:
+  scene_modules:
+    type: array
+    items: {type: string}
+    description: modules or .py files (relative to the working directory) that register scenes
   evidence_config:
     type: string
     description: grids of the `evidence` target (default config/evidence.yaml)

@@ -34,7 +34,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     """
     support2 = 4.0 * prm.h * prm.h
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
-    cx, y_lo, y_hi, z_lo, z_hi = window
+    cx, _, _, z_lo, z_hi = window
     ax = 0.0
     az = 0.0
     dr = 0.0
@@ -43,29 +43,29 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     mumax = 0.0
     vw = 0.0
     pw = 0.0
+    # in 2D the window has one row per z cell (y_lo, y_hi = 0, 1): one loop
     for iz in range(z_lo, z_hi):
-        for iy in range(y_lo, y_hi):
-            a, b = row_span(start, dims, rc, cx, window_row(iy, iz, 2, dims))
-            for j in range(a, b):
-                rx = xi - pk[j, 0]
-                rz = zi - pk[j, 1]
-                r2 = rx * rx + rz * rz
-                if r2 < support2:
-                    vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
-                    cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R2], pr_i,
-                                                              pk[j, P2], cs_i, pk[j, C2],
-                                                              pk[j, M2], alpha, prm)
-                    ax += cm * rx
-                    az += cm * rz
-                    dr += dc
-                    if diffuse:
-                        cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i,
-                                             pk[j, P2], pk[j, M2], prm)
-                    if wall_pass:
-                        vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), prm.h,
-                                                                  prm.alpha_d)
-                        pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
-                    mumax = max(mumax, mu)
+        a, b = row_span(start, dims, rc, cx, iz)
+        for j in range(a, b):
+            rx = xi - pk[j, 0]
+            rz = zi - pk[j, 1]
+            r2 = rx * rx + rz * rz
+            if r2 < support2:
+                vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
+                cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R2], pr_i,
+                                                          pk[j, P2], cs_i, pk[j, C2],
+                                                          pk[j, M2], alpha, prm)
+                ax += cm * rx
+                az += cm * rz
+                dr += dc
+                if diffuse:
+                    cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i, pk[j, P2],
+                                         pk[j, M2], prm)
+                if wall_pass:
+                    vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), prm.h,
+                                                              prm.alpha_d)
+                    pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
+                mumax = max(mumax, mu)
     if diffuse:
         dr += diffusion_rate(prm, cd, rho_i, cs_i)
     return ax, az, dr, mumax, vw, pw

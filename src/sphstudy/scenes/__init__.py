@@ -7,6 +7,12 @@ scene defined in user code is a first-class citizen.
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
+import re
+import sys
+from pathlib import Path
+
 from ..fields import ConfigError
 from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec,
                    SolverSettings, frozen_array)
@@ -46,6 +52,34 @@ def get_scene(name: str) -> Scene:
     return SCENES[name]
 
 
+def import_scene_module(name: str) -> None:
+    """Import a module (a dotted name, or a path to a ``.py`` file) that registers scenes.
+
+    Importing twice does nothing the second time; a module that cannot be found raises
+    :class:`ConfigError` naming it.
+    """
+    path = Path(name)
+    if path.suffix == ".py":
+        key = "sphstudy_user_scenes." + re.sub(r"\W", "_", str(path.resolve()))
+        if key in sys.modules:
+            return
+        if not path.is_file():
+            raise ConfigError(f"scene module {name!r}: no such file")
+        spec = importlib.util.spec_from_file_location(key, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[key] = module
+        try:
+            spec.loader.exec_module(module)
+        except BaseException:
+            del sys.modules[key]
+            raise
+        return
+    try:
+        importlib.import_module(name)
+    except ModuleNotFoundError as exc:
+        raise ConfigError(f"scene module {name!r}: cannot be imported ({exc})") from None
+
+
 def build_scene(name: str, params, solver: SolverSettings) -> SceneDescription:
     """Build the registered scene ``name`` from its validated parameters and the solver
     settings (``h_factor`` sizes the wall layers, ``gravity`` the hydrostatic start)."""
@@ -57,4 +91,4 @@ for _scene in (Hydrostatic(), DamBreak(), Wedge(), FlatPlate(), Ditching()):
 
 __all__ = ["BodySpec", "GaugeSpec", "Motion", "SCENES", "Scene", "SceneDescription",
            "SegmentSpec", "SolverSettings", "build_scene", "frozen_array", "get_scene",
-           "register"]
+           "import_scene_module", "register"]

@@ -56,11 +56,8 @@ def build_wedge(p: WedgeParams, solver: SolverSettings) -> SceneDescription:
     ``tank_half_width`` × c_end horizontally and ``tank_depth`` × c_end deep,
     c_end = keel_to_chine cos β being the wetted half-width at chine wetting;
     the free-surface disturbance of the Wagner flow decays as (c/r)², so these
-    multiples set the confinement error.  Measured at Δx = 6 mm with the
-    Rusanov flux: a 1.5 × 1.0 tank put the 10 ms force 2 % high and made the
-    pressure near the keel rise again after 17 ms (to 250 kPa, Wagner: 85 kPa);
-    the default 3 × 2 tank gives the force within 1 % and no late rise, at 2.5
-    times the particles.  c0 follows from the jet-root speed
+    multiples set the confinement error (the default 3 × 2 against a 1.5 × 1.0 tank:
+    docs/accuracy.md).  c0 follows from the jet-root speed
     ċ = πV/(2 tan β) (u_max = ċ), not from V; the run ends ``end_margin`` after
     the Wagner chine-wetting time.  At t = 0 the keel touches the calm surface
     z = 0.  Spray leaving the domain above the calm level is retired.
