@@ -67,11 +67,9 @@ class StepTank(Scene):
 
     name = "step_tank"
     Params = StepTankParams
+    GRAVITY_DRIVEN = True          # water at rest: c0 and the end time scale with √(g H)
 
     def check(self, p: StepTankParams, solver: SolverSettings) -> None:
-        if solver.gravity <= 0.0:
-            raise ConfigError("field 'gravity' = 0.0: water at rest needs gravity; must be in "
-                              "(0, 100] m/s^2")
         if p.step_height >= p.depth - 4 * p.spacing:
             raise ConfigError(f"field 'step_height' = {p.step_height!r}: the step must stay "
                               f"4 spacings under the surface, <= {p.depth - 4 * p.spacing:.3g} m")

@@ -5,8 +5,8 @@ cell grid, scratch buffers: the state is restored bit for bit, so a resumed
 run continues exactly as if it had never stopped), the clock (t, steps, dt),
 what the run has recorded so far (samples and snapshots) and the run's config
 as JSON.  The file is an uncompressed ``.npz`` written through
-:func:`sphstudy.output.atomic_output`; a SHA-256 over all arrays is stored inside and checked on load, so a
-truncated or corrupted file is reported instead of silently resumed.
+:func:`sphstudy.output.atomic_output`; a SHA-256 over all arrays is stored inside and
+checked on load, so a truncated or corrupted file is reported instead of silently resumed.
 """
 
 from __future__ import annotations

@@ -139,5 +139,8 @@ def make_run_config(scene: str | Scene, overrides: dict[str, Any] | None = None)
     solver_kw = {**sc.SOLVER_DEFAULTS, **solver_kw}
     params = validate(sc.Params(**scene_kw))
     solver = validate(SolverConfig(**solver_kw))
+    if sc.GRAVITY_DRIVEN and solver.gravity <= 0.0:
+        raise ConfigError(f"field 'gravity' = {solver.gravity!r}: scene '{sc.name}' is driven "
+                          f"by gravity; must be in (0, 100] m/s^2")
     sc.check(params, solver)
     return RunConfig(scene=sc.name, params=params, solver=solver)

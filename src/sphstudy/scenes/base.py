@@ -178,7 +178,7 @@ class Scene:
     fields), optionally ``SOLVER_DEFAULTS`` (solver settings this scene recommends, used
     unless set, with the reasons in ``DEFAULTS_WHY``), ``RESOLUTION`` (the parameter a study
     refines) and ``FINER`` (−1: smaller values are finer, as a spacing; +1: larger, as b/s),
-    and implements :meth:`build`; :meth:`check` adds checks across fields.  Register an
+    ``GRAVITY_DRIVEN`` (the flow and its scales need g > 0), and implements :meth:`build`; :meth:`check` adds checks across fields.  Register an
     instance with :func:`sphstudy.scenes.register`.  A builder is pure: it reads no files and
     keeps no state.
     """
@@ -189,6 +189,7 @@ class Scene:
     DEFAULTS_WHY: ClassVar[str] = ""
     RESOLUTION: ClassVar[str] = "spacing"
     FINER: ClassVar[int] = -1
+    GRAVITY_DRIVEN: ClassVar[bool] = False
 
     @property
     def summary(self) -> str:

@@ -55,11 +55,9 @@ class DamBreak(Scene):
 
     name = "dam_break"
     Params = DamBreakParams
+    GRAVITY_DRIVEN = True
 
     def check(self, p: DamBreakParams, solver: SolverSettings) -> None:
-        if solver.gravity <= 0.0:
-            raise ConfigError(f"field 'gravity' = {solver.gravity!r}: this scene is driven by "
-                              f"gravity; must be in (0, 100] m/s^2")
         if p.column_width > p.tank_length:
             raise ConfigError(f"field 'column_width' = {p.column_width!r}: must be <= "
                               f"tank_length = {p.tank_length} m")

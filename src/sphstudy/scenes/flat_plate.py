@@ -10,8 +10,9 @@ import numpy as np
 from ..fields import ConfigError, spec
 from ..geometry import wall_layers
 from .base import BodySpec, Motion, Scene, SceneDescription, SolverSettings, frozen_array
-from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom, plate_particles,
-                    spray_root_speed, submersion_time, surface_gauges, surface_segments, tank)
+from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom,
+                    plate_particles, spray_root_speed, submersion_time, surface_gauges,
+                    surface_segments, tank)
 
 
 @dataclass(frozen=True, kw_only=True)

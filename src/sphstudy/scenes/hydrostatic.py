@@ -100,11 +100,9 @@ class Hydrostatic(Scene):
 
     name = "hydrostatic"
     Params = HydrostaticParams
+    GRAVITY_DRIVEN = True
 
     def check(self, p: HydrostaticParams, solver: SolverSettings) -> None:
-        if solver.gravity <= 0.0:
-            raise ConfigError(f"field 'gravity' = {solver.gravity!r}: this scene is driven by "
-                              f"gravity; must be in (0, 100] m/s^2")
         if p.depth / p.spacing < 4 or p.width / p.spacing < 4:
             raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve depth and width "
                               f"with at least 4 particles, i.e. <= {min(p.depth, p.width) / 4} m")
