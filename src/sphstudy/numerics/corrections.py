@@ -7,6 +7,9 @@ hooks, so the pair loops and the time loop never name a correction:
 * a density-diffusion term in the continuity equation, summed pair by pair
   (:func:`diffusion_active`, :func:`diffusion_pair`) and scaled once per particle
   (:func:`diffusion_rate`): ``rusanov``, ``delta``;
+* a change of an approaching pair's dissipation Π_ij in the momentum equation
+  (:func:`pair_dissipation`), e.g. a Riemann solver's in place of the artificial
+  viscosity: none of the corrections so far;
 * a periodic re-initialisation after a step (:func:`periodic_correction`): ``shepard``.
 
 A new correction adds its code to the table and its branch here.
@@ -83,6 +86,19 @@ def diffusion_rate(prm, total, rho_i, cs_i):
     if prm.correction == CORRECTION_RUSANOV:
         return prm.correction_strength / (rho_i * cs_i) * total
     return 2.0 * prm.correction_strength / rho_i * total
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_dissipation(prm, wall_pair, monaghan, r, vr, rho_i, rho_j, cs_i, cs_j):
+    """Π_ij (m⁵/(kg s²)) of an approaching pair under the active correction: ``monaghan``
+    (the artificial viscosity with the pair's α) for every correction of the table so far.
+
+    A correction that replaces or adds a momentum dissipation returns its own here, from
+    the pair's distance r (m), vr = v_ij · r_ij (m²/s, negative), densities (kg/m³) and
+    sound speeds (m/s); ``wall_pair`` tells fluid–wall pairs (whose forces the walls feel
+    through the same function) from fluid–fluid ones.
+    """
+    return monaghan
 
 
 @njit(cache=True, parallel=True, error_model="numpy")

@@ -18,6 +18,7 @@ import math
 from numba import njit, prange
 
 from ..state import PACK_C, PACK_M, PACK_PR, PACK_RHO
+from .corrections import pair_dissipation
 from .eos import tait_pressure
 from .smoothing import wendland_c2_gradient_factor
 
@@ -44,11 +45,21 @@ def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, alpha, prm):
+def monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j, alpha, prm):
+    """Monaghan & Gingold (1983) artificial viscosity of an approaching pair,
+    Π_ij = (−α c̄ μ_ij + β μ_ij²) / ρ̄ (m⁵/(kg s²)); μ_ij (m/s, negative)."""
+    return (-alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, alpha, prm,
+                             wall_pair):
     """Scalar pair terms for one neighbour, independent of the dimension.
 
     ``alpha`` is the artificial-viscosity α of the pair: prm.alpha between fluid
-    particles, prm.alpha_wall between fluid and wall particles.
+    particles, prm.alpha_wall between fluid and wall particles (``wall_pair``).  The
+    active correction may change an approaching pair's Π_ij
+    (:func:`~.corrections.pair_dissipation`).
 
     Returns (cm, dc, mu, F): dv_i/dt += cm r_ij (cm = −m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij) F),
     dρ_i/dt += dc (= m_j F v_ij·r_ij), |μ_ij| (m/s) for the viscous time step, and the
@@ -60,7 +71,9 @@ def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, 
     mu = 0.0
     if vr < 0.0:
         mu = prm.h * vr / (r2 + prm.eta2)
-        visc = (-alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
+        visc = pair_dissipation(prm, wall_pair, monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j,
+                                                                   alpha, prm),
+                                r, vr, rho_i, rho_j, cs_i, cs_j)
     dc = m_j * f * vr
     cm = -m_j * (pr_i + pr_j + visc) * f
     return cm, dc, -mu, f

@@ -54,7 +54,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
                 vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
                 cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R2], pr_i,
                                                           pk[j, P2], cs_i, pk[j, C2],
-                                                          pk[j, M2], alpha, prm)
+                                                          pk[j, M2], alpha, prm, wall_pass)
                 ax += cm * rx
                 az += cm * rz
                 dr += dc
@@ -102,7 +102,8 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
                     vr = (vxi - pk[j, 3]) * rx + (vyi - pk[j, 4]) * ry + (vzi - pk[j, 5]) * rz
                     cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R3], pr_i,
                                                               pk[j, P3], cs_i, pk[j, C3],
-                                                              pk[j, M3], alpha, prm)
+                                                              pk[j, M3], alpha, prm,
+                                                              wall_pass)
                     ax += cm * rx
                     ay += cm * ry
                     az += cm * rz

@@ -149,7 +149,7 @@ def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
                         prw = wall_side_pr(fpk[j, ipr] * rho_f * rho_f, rho_f, prm)
                         cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
                                                                fpk[j, ic], cs_w, m_w,
-                                                               prm.alpha_wall, prm)
+                                                               prm.alpha_wall, prm, True)
                         s = -fpk[j, im] * cm
                         f0 += s * r0
                         f1 += s * r1
