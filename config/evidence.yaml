@@ -7,7 +7,10 @@ tables: docs/evidence             # where the tables and plots go (committed)
 runs: results/evidence/runs       # one row file per job (not committed)
 
 # cost against error: the 10° wedge at 3 m/s to 20 ms, Π = 2 peaks and force
-# (cost_vs_error.csv, cost_vs_error.png)
+# (cost_vs_error.csv, cost_vs_error.png).  `rates: [20000, 19990, 20010]` on a group runs
+# each rung once per sample rate (runs perturbed by fractions of dt); the table keeps every
+# run, and the plot and the convergence statistics use each rung's mean and σ
+# (sphstudy.evidence.rung_spread).  The groups below are the runs of the committed table.
 wedge_ladder:
   - spacings: [0.01, 0.008, 0.006, 0.004]
   - {corrections: [delta], spacings: [0.003]}

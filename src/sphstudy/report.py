@@ -15,7 +15,7 @@ import pandas as pd  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from . import theory  # noqa: E402
-from .evidence.tables import ladder_series  # noqa: E402
+from .evidence.tables import rung_spread  # noqa: E402
 from .output import atomic_output  # noqa: E402
 from .scenes import get_scene  # noqa: E402
 
@@ -134,23 +134,36 @@ def plot_pressure_fields(run_files: list[str | Path], *, time: float, out: str |
 
 
 def plot_cost_vs_error(table: pd.DataFrame, out: str | Path) -> Path:
-    """Log–log error against solver wall time of the wedge ladder, a line per correction:
-    the vertical force's L2 error against Wagner and its distance to the [modified
-    Logvinovich, Wagner] band over the wetting phase, and the |P2 peak error| (Π = 2, raw)."""
+    """Log–log error against solver wall time of the wedge ladder, a line per series: the
+    vertical force's L2 error against Wagner and its distance to the [modified
+    Logvinovich, Wagner] band over the wetting phase, and the |P2 peak error| (Π = 2, raw).
+
+    A rung of several runs (perturbed by fractions of a time step) is drawn at its mean
+    with ± one standard deviation; points are labelled with their spacing in mm."""
     from matplotlib.ticker import NullFormatter
 
-    panels = (("force_l2_wagner", "force L2 error vs Wagner", "vertical force, wetting phase"),
-              ("force_band", "distance to [MLM, Wagner] band", "vertical force, wetting phase"),
-              ("P2_peak_raw", "|P2 peak error| vs Zhao–Faltinsen", "P2, Π = 2, raw"))
-    fig, axes = plt.subplots(1, len(panels), figsize=(15, 4), constrained_layout=True)
+    panels = (("force_l2_wagner", "relative L2 error", "vertical force against Wagner"),
+              ("force_band", "distance to the band", "vertical force against [MLM, Wagner]"),
+              ("P2_peak_raw", "|relative error|", "P2 peak (Π = 2, raw) against Zhao–Faltinsen"))
+    rungs = rung_spread(table, [c for c, _, _ in panels])
+    fig, axes = plt.subplots(1, len(panels), figsize=(15, 4.4), constrained_layout=True)
     for ax, (col, ylabel, title) in zip(axes, panels):
-        for corr, grp in table.groupby(ladder_series(table)):
+        for series, grp in rungs.groupby("series", sort=False):
             grp = grp.sort_values("wall_s")
-            ax.loglog(grp.wall_s, np.abs(grp[col]), marker="o", label=corr)
-        ax.set(xlabel="solver wall time (s)", ylabel=ylabel, title=title)
+            y = np.abs(grp[col].to_numpy())
+            sd = grp[f"{col}_std"].fillna(0.0).to_numpy()
+            ax.errorbar(grp.wall_s, y, yerr=[np.minimum(sd, 0.9 * y), sd], marker="o",
+                        capsize=3, label=series)
+            for x, yy, dx in zip(grp.wall_s, y, grp.spacing_m):
+                ax.annotate(f"{dx * 1e3:g}", (x, yy), textcoords="offset points",
+                            xytext=(4, 3), fontsize=7, alpha=0.8)
+        ax.set(xscale="log", yscale="log", xlabel="solver wall time (s)", ylabel=ylabel,
+               title=title)
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside right center", title="series\n(labels: Δx in mm)",
+               fontsize=8)
     return _save(fig, out)
 
 

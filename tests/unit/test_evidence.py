@@ -120,6 +120,29 @@ def test_ladder_series_keep_a_rusanov_strength_apart_from_the_default():
     assert list(evidence.ladder_series(table.drop(columns="series"))) == ["rusanov"] * 6
 
 
+def test_a_rung_of_perturbed_runs_counts_with_its_mean_and_spread():
+    # two series, three rungs; the finest rung of "a" has three runs whose mean is the
+    # single-run value, so order and monotonicity are those of the means
+    h = np.array([4.0, 2.0, 1.0, 1.0, 1.0])
+    e = np.r_[0.1 * h[:2] ** 2, [0.05, 0.15, 0.1]]
+    table = pd.DataFrame({"h_m": h, "spacing_m": h, "wall_s": [1.0, 2.0, 4.0, 4.2, 3.8],
+                          "correction": ["a"] * 5, "e": e})
+    rungs = evidence.rung_spread(table, ["e"])
+    assert list(rungs.runs) == [1, 1, 3] and math.isclose(rungs.e.iloc[-1], 0.1)
+    assert math.isclose(rungs.e_std.iloc[-1], 0.05) and np.isnan(rungs.e_std.iloc[0])
+    assert math.isclose(rungs.wall_s.iloc[-1], 4.0)
+    assert math.isclose(evidence.convergence_order(table, "e")["a"], 2.0)
+    assert evidence.monotone_over_last(table, "e") == {"a": True}
+
+
+def test_the_ladder_plans_one_run_per_rung_and_rate():
+    grids = {"wedge_ladder": [{"corrections": ["rusanov"], "spacings": [0.004, 0.002],
+                               "rates": [20000, 19990, 20010]}]}
+    runs = evidence.plan(grids)
+    assert len(runs) == 6 and len({r.run_id for r in runs}) == 6
+    assert sorted({r.settings["sample_rate"] for r in runs}) == [19990.0, 20000.0, 20010.0]
+
+
 def test_dam_break_rung_reports_the_front_error_window():
     # 10 particles over a: the whole run takes about a second; the errors at T = 1 and
     # 2.5 lie inside the window, so neither can exceed the window's largest

@@ -4,7 +4,7 @@ runs: results/evidence_tiny/runs
 dam_break_ladder:
   - {corrections: [none], resolutions: [10]}
 wedge_ladder:
-  - {corrections: [rusanov], spacings: [0.03, 0.025]}
+  - {corrections: [rusanov], spacings: [0.03, 0.025], rates: [10000, 10010]}
 stress:
   corrections: [none]
   base:

@@ -96,17 +96,18 @@ def test_bad_evidence_grid_fails_before_any_job_naming_the_key(tmp_path):
 
 @pytest.mark.slow
 def test_evidence_is_one_job_per_run_concatenated_in_plan_order(tmp_path):
-    # a tiny grid (about half a minute): two wedge rungs, one dam-break rung, one
-    # correction's stress map at one point per axis
+    # a tiny grid (about half a minute): two wedge rungs of two perturbed runs each, one
+    # dam-break rung, one correction's stress map at one point per axis
     tmp = _copy_workflow(tmp_path)
     shutil.copy(ROOT / "tests" / "workflow" / "evidence_tiny.yaml", tmp / "config")
     run = _snakemake(tmp, "--cores", "2", "evidence", "--config",
                      "evidence_config=config/evidence_tiny.yaml")
     text = run.stdout + run.stderr
-    assert "evidence_run" in text and text.count("rule evidence_run") == 2 + 1 + 4
+    assert "evidence_run" in text and text.count("rule evidence_run") == 2 * 2 + 1 + 4
     out = tmp / "results" / "evidence_tiny"
     ladder = pd.read_csv(out / "cost_vs_error.csv")
-    assert list(ladder.spacing_m) == [0.03, 0.025] and set(ladder.series) == {"rusanov"}
+    assert list(ladder.spacing_m) == [0.03, 0.03, 0.025, 0.025]
+    assert list(ladder.sample_rate_hz) == [10000, 10010] * 2 and set(ladder.series) == {"rusanov"}
     assert len(pd.read_csv(out / "dam_break_ladder.csv")) == 1
     stress = pd.read_csv(out / "stability.csv")
     assert list(stress.sweep) == ["c0_factor", "alpha", "speed", "speed", "resolution"]

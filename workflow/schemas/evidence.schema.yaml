@@ -46,6 +46,9 @@ properties:
         corrections: {$ref: "#/$defs/corrections"}
         rusanov_eps: {type: number, exclusiveMinimum: 0}
         spacings: {$ref: "#/$defs/positive_list", description: wedge spacings, m}
+        rates:
+          $ref: "#/$defs/positive_list"
+          description: sample rates (Hz), one run each per rung, for the rung's spread
   hydrostatic_ladder:
     type: array
     items:

@@ -13,14 +13,14 @@ from .plan import TABLES, EvidenceRun, plan, run_rows
 from .stress import (StressCase, nan_outside_dry, stability_summary, stability_table,
                      stress_cases, stress_row, stress_settings)
 from .tables import (RUSANOV_EPS, convergence_order, ladder_series, monotone_over_last,
-                     peak_rss_mb, series_name, spread_summary)
+                     peak_rss_mb, rung_spread, series_name, spread_summary)
 from .wedge import (cost_vs_error_row, ideal_gauge_error, wedge_root_row, wedge_scene_check,
                     wedge_spread_table)
 
 __all__ = ["RUSANOV_EPS", "TABLES", "EvidenceRun", "StressCase", "convergence_order",
            "cost_vs_error_row", "dam_break_row", "describe_dam_break", "describe_still_tank",
            "hydrostatic_row", "ideal_gauge_error", "ladder_series", "monotone_over_last",
-           "nan_outside_dry", "peak_rss_mb", "plan", "run_rows", "series_name",
+           "nan_outside_dry", "peak_rss_mb", "plan", "rung_spread", "run_rows", "series_name",
            "spread_summary", "stability_summary", "stability_table", "stress_cases",
            "stress_row", "stress_settings", "wedge_root_row", "wedge_scene_check",
            "wedge_spread_table"]

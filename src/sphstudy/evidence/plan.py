@@ -57,7 +57,12 @@ def plan(grids: dict) -> list[EvidenceRun]:
         eps = float(g.get("rusanov_eps", RUSANOV_EPS))
         for dx in g["spacings"]:
             for corr in _corrections(g):
-                add("wedge_ladder", correction=corr, spacing=float(dx), rusanov_eps=eps)
+                # several sample rates: the rung's spread over runs perturbed by fractions
+                # of a time step; none: one run at the scene's rate
+                for rate in g.get("rates", [None]):
+                    extra = {} if rate is None else {"sample_rate": float(rate)}
+                    add("wedge_ladder", correction=corr, spacing=float(dx), rusanov_eps=eps,
+                        **extra)
     for g in grids.get("hydrostatic_ladder", []):
         for n in g["resolutions"]:
             for corr in _corrections(g):

@@ -36,10 +36,26 @@ def ladder_series(table: pd.DataFrame) -> pd.Series:
     return table["correction"]
 
 
+def rung_spread(table: pd.DataFrame, columns) -> pd.DataFrame:
+    """Per series and rung (h): the number of runs, and each column's mean and sample
+    standard deviation over the rung's runs (runs perturbed by fractions of a time step;
+    a rung of one run has σ NaN).  Columns ``series``, ``h_m``, ``runs``, ``<col>``,
+    ``<col>_std``, with ``spacing_m`` and ``wall_s`` (mean) where the table has them."""
+    keep = [c for c in ("spacing_m", "wall_s") if c in table and c not in columns]
+    grouped = table.assign(series=ladder_series(table)).groupby(["series", "h_m"], sort=False)
+    out = grouped[list(columns) + keep].mean()
+    for c in columns:
+        out[f"{c}_std"] = grouped[c].std(ddof=1)
+    out.insert(0, "runs", grouped.size())
+    return out.reset_index()
+
+
 def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
-    """Observed order: slope of log|error| against log h per series (least squares)."""
+    """Observed order: slope of log|mean error| against log h per series (least squares
+    over the rungs; a rung of several perturbed runs counts with its mean)."""
     out = {}
-    for corr, grp in table.groupby(ladder_series(table)):
+    means = rung_spread(table, [column])
+    for corr, grp in means.groupby("series"):
         err = np.abs(grp[column].to_numpy())
         ok = err > 0
         if ok.sum() >= 2:
@@ -48,10 +64,10 @@ def convergence_order(table: pd.DataFrame, column: str) -> dict[str, float]:
 
 
 def monotone_over_last(table: pd.DataFrame, column: str, rungs: int = 3) -> dict[str, bool]:
-    """Whether |error| decreases strictly over the ``rungs`` finest rungs, per series."""
+    """Whether |mean error| decreases strictly over the ``rungs`` finest rungs, per series."""
     out = {}
-    table = table.sort_values("h_m", ascending=False)
-    for corr, grp in table.groupby(ladder_series(table)):
+    means = rung_spread(table, [column]).sort_values("h_m", ascending=False)
+    for corr, grp in means.groupby("series"):
         err = np.abs(grp[column].to_numpy())[-rungs:]
         out[corr] = bool(err.size == rungs and np.all(np.diff(err) < 0))
     return out

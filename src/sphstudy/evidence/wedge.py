@@ -20,7 +20,8 @@ from .tables import RUSANOV_EPS, peak_rss_mb, series_name
 
 
 def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
-                      end_time: float = 0.02, rusanov_eps: float = RUSANOV_EPS) -> dict:
+                      end_time: float = 0.02, rusanov_eps: float = RUSANOV_EPS,
+                      sample_rate: float | None = None) -> dict:
     """One rung of the wedge ladder: errors (sphstudy.accuracy) and costs as a table row.
 
     The 10° wedge at 3 m/s (wedge2d defaults, half model) runs to ``end_time`` (s; P3
@@ -29,11 +30,16 @@ def cost_vs_error_row(spacing: float, correction: str, *, threads: int,
     last, or alone, to read its own; tracemalloc is not used, it slows the run loop).
     ``rusanov_eps`` is the Rusanov flux's strength ε (used
     by ``correction="rusanov"`` only); rows carry it and their :func:`series_name`.
+    ``sample_rate`` (Hz; default the scene's) perturbs the run by fractions of a time step
+    (see :func:`wedge_spread_table`): several rates per rung give the rung's spread
+    (:func:`~sphstudy.evidence.tables.rung_spread`).
     """
     ds = run("wedge2d", spacing=spacing, correction=correction, end_time=end_time,
-             ratios="1,2,4", threads=threads, progress=False, rusanov_eps=rusanov_eps)
+             ratios="1,2,4", threads=threads, progress=False, rusanov_eps=rusanov_eps,
+             sample_rate=sample_rate)
     row = {"spacing_m": spacing, "h_m": float(ds.attrs["h"]), "correction": correction,
            "rusanov_eps": rusanov_eps, "series": series_name(correction, rusanov_eps),
+           "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads,
            "peak_rss_MB": peak_rss_mb()}
