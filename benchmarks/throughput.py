@@ -35,6 +35,7 @@ from scipy.spatial import cKDTree
 from sphstudy.config import make_run_config
 from sphstudy.scenes import build_scene
 from sphstudy.solver import Simulation
+from sphstudy.state import CORRECTION_NAMES
 
 RESULTS = Path(__file__).parent / "results" / "throughput.json"
 BASE = {"column_width": 1.0, "column_height": 2.0, "tank_length": 4.0, "tank_height": 4.0,
@@ -130,7 +131,8 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     bare = Simulation(base.scene, base.cfg)
     sims = {"bare": bare, "body": with_body_and_gauges(bare, gauges=False),
             "body_gauges": with_body_and_gauges(bare)}
-    for corr in ("shepard", "rusanov", "delta"):
+    corrections = [c for c in CORRECTION_NAMES if c != "none"]
+    for corr in corrections:
         sims[corr] = Simulation(base.scene, dataclasses.replace(base.cfg, correction=corr))
     sims["hydrostatic_2d"] = hydrostatic(2, 0.005)
     sims["hydrostatic_3d"] = hydrostatic(3, 1.0 / 34)     # 34³ = 39 304 particles
@@ -146,7 +148,7 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     out = {"spacing": spacing, "gauges": 10, "ratios": 7, "sample_rate_hz": 20000.0,
            "ns_per_particle_step": ns,
            "extra_cost": {key: ns[key] / ns["bare"] - 1.0
-                          for key in ("body", "body_gauges", "shepard", "rusanov", "delta")}}
+                          for key in ("body", "body_gauges", *corrections)}}
     nb2, nb3 = mean_neighbours(sims["hydrostatic_2d"]), mean_neighbours(sims["hydrostatic_3d"])
     out["dimension"] = {"n_fluid_2d": sims["hydrostatic_2d"].scene.n_fluid,
                         "n_fluid_3d": sims["hydrostatic_3d"].scene.n_fluid,

@@ -1,7 +1,8 @@
 # The grids of the experiments behind docs/accuracy.md (`snakemake --cores 2 evidence`,
 # checked against workflow/schemas/evidence.schema.yaml).  One job per run; each
 # experiment's rows are concatenated in this order into docs/evidence/<table>.
-# `corrections` may be left out: then every correction of the code table runs.
+# `corrections` may be left out: then every correction of the code table runs.  The groups
+# below name the corrections their committed tables were run with.
 threads: 2
 tables: docs/evidence             # where the tables and plots go (committed)
 runs: results/evidence/runs       # one row file per job (not committed)
@@ -12,19 +13,19 @@ runs: results/evidence/runs       # one row file per job (not committed)
 # run, and the plot and the convergence statistics use each rung's mean and σ
 # (sphstudy.evidence.rung_spread).  The groups below are the runs of the committed table.
 wedge_ladder:
-  - spacings: [0.01, 0.008, 0.006, 0.004]
+  - {corrections: [none, shepard, rusanov, delta], spacings: [0.01, 0.008, 0.006, 0.004]}
   - {corrections: [delta], spacings: [0.003]}
   - {corrections: [rusanov], spacings: [0.003, 0.0025, 0.002, 0.0015]}
   - {corrections: [rusanov], rusanov_eps: 1.0, spacings: [0.004, 0.003, 0.0025, 0.002, 0.0015]}
 
 # the still 2D tank (H = 1 m, 20 sqrt(H/g)), particles over H (hydrostatic_ladder.csv)
 hydrostatic_ladder:
-  - {resolutions: [20, 40, 60, 80], c0_factor: 10}
-  - {resolutions: [80], c0_factor: 20}
+  - {corrections: [none, shepard, rusanov, delta], resolutions: [20, 40, 60, 80], c0_factor: 10}
+  - {corrections: [none, shepard, rusanov, delta], resolutions: [80], c0_factor: 20}
 
 # the Martin & Moyce dam break (a = 0.25 m), particles over a (dam_break_ladder.csv)
 dam_break_ladder:
-  - resolutions: [20, 40, 80]
+  - {corrections: [none, shepard, rusanov, delta], resolutions: [20, 40, 80]}
 
 # the wedge at the scene's defaults, and the quick 2 mm wedge (wedge_coarse.csv)
 wedge_coarse:
@@ -51,6 +52,7 @@ wedge_root:
 
 # the stability stress map (stability.csv, stability.png): CFL against each axis
 stress:
+  corrections: [none, shepard, rusanov, delta]
   base:
     wedge2d: {spacing: 0.02, velocity: 3.0}
     flat_plate2d: {b_over_s: 10}

@@ -86,7 +86,8 @@ class SolverConfig:
     correction: str = spec("none", "pressure correction: " + "; ".join(
         f"{name} ({doc})" for name, (_, doc) in CORRECTIONS.items()),
         choices=CORRECTION_NAMES)
-    rusanov_eps: float = spec(0.5, "strength ε of the Rusanov flux (paper: about 0.5)",
+    rusanov_eps: float = spec(0.5, "strength ε of the Rusanov flux, also the u* of riemann "
+                              "(paper: about 0.5)",
                               lo=0.0, hi=2.0, lo_open=True)
     shepard_every: int = spec(20, "steps between Shepard re-initialisations (paper: f = 20)",
                               lo=1, hi=100000)

@@ -20,8 +20,9 @@ from .numerics.integrate import advance, build_boundary_cells, evaluate_loads, e
 from .numerics.smoothing import wendland_c2_alpha
 from .scenes.base import SceneDescription
 from .state import (BODY_DYNAMIC, BODY_FIXED, BODY_PRESCRIBED, CORRECTION_DELTA,
-                    CORRECTION_RUSANOV, CORRECTION_SHEPARD, CORRECTIONS, STATUS_OK, Bodies,
-                    Params, empty_boundary, empty_fluid, make_grid, make_scratch)
+                    CORRECTION_RIEMANN, CORRECTION_RUSANOV, CORRECTION_SHEPARD, CORRECTIONS,
+                    STATUS_OK, Bodies, Params, empty_boundary, empty_fluid, make_grid,
+                    make_scratch)
 
 #: absolute slack of the energy check, as a fraction of ½ M u_max² (all the fluid at the
 #: scene's expected maximum speed): keeps round-off in a fluid at rest from tripping it
@@ -55,7 +56,7 @@ def correction_params(cfg: SolverConfig, *, h: float, c0: float) -> dict:
     its code, period (steps), strength and hydrostatic density gradient (SI)."""
     code = CORRECTIONS[cfg.correction][0]
     every = int(cfg.shepard_every) if code == CORRECTION_SHEPARD else 0
-    strength = (cfg.rusanov_eps if code == CORRECTION_RUSANOV
+    strength = (cfg.rusanov_eps if code in (CORRECTION_RUSANOV, CORRECTION_RIEMANN)
                 else cfg.delta * h * c0 if code == CORRECTION_DELTA else 0.0)
     return {"correction": code, "correction_every": every,
             "correction_strength": float(strength),

@@ -112,6 +112,7 @@ CORRECTION_NONE = 0
 CORRECTION_SHEPARD = 1
 CORRECTION_RUSANOV = 2
 CORRECTION_DELTA = 3
+CORRECTION_RIEMANN = 4
 CORRECTIONS = {
     "none": (CORRECTION_NONE, "no correction"),
     "shepard": (CORRECTION_SHEPARD, "density re-initialisation every shepard_every steps "
@@ -120,6 +121,10 @@ CORRECTIONS = {
                 "equation, strength rusanov_eps (paper eqs. 4-6)"),
     "delta": (CORRECTION_DELTA, "δ-SPH density diffusion, strength delta, hydrostatic part "
               "removed"),
+    "riemann": (CORRECTION_RIEMANN, "acoustic Riemann solver: the rusanov flux (u*, "
+                "strength rusanov_eps) in the continuity equation and, between fluid "
+                "particles, the Riemann pressure p* with the low-dissipation limiter of "
+                "Zhang, Hu & Adams 2017 added to the artificial viscosity"),
 }
 CORRECTION_NAMES = tuple(CORRECTIONS)
 
@@ -243,8 +248,8 @@ class Params(NamedTuple):
     reorder_every: int  # steps between reorderings of the fluid arrays
     # the active pressure correction (one block; numba's parallel kernels take no nested
     # bundles): its CORRECTION_* code, the steps between periodic re-initialisations
-    # (shepard, else 0), its strength (ε of the Rusanov flux, or δ h c0 of δ-SPH in m²/s;
-    # else 0) and ρ0 g / c0² (kg/m⁴), the hydrostatic density gradient diffusion removes
+    # (shepard, else 0), its strength (ε of the Rusanov flux, also for riemann, or δ h c0
+    # of δ-SPH in m²/s; else 0) and ρ0 g / c0² (kg/m⁴), the hydrostatic density gradient diffusion removes
     correction: int
     correction_every: int
     correction_strength: float

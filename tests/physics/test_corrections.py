@@ -83,7 +83,7 @@ def test_hydrostatic_tank_with_correction(corr):
 
 
 @pytest.mark.parametrize("key, value, field", [
-    ("correction", "riemann", "'correction'"), ("shepard_every", "0", "'shepard_every'"),
+    ("correction", "xsph", "'correction'"), ("shepard_every", "0", "'shepard_every'"),
     ("rusanov_eps", "-0.5", "'rusanov_eps'"), ("rusanov_eps", "0", "'rusanov_eps'"),
     ("delta", "-0.1", "'delta'"), ("delta", "0", "'delta'")])
 def test_bad_correction_settings(key, value, field):
@@ -117,3 +117,23 @@ def test_none_is_bitwise_the_engine_before_corrections():
     digest = hashlib.sha256(sim.by_id(f.pos).tobytes() + sim.by_id(f.rho).tobytes()).hexdigest()
     assert sim.steps == 602
     assert digest == "283fc19009af461e3c3948e7a4eca7835f3377779106e563bbb3df3070f960a3"
+
+
+def test_riemann_dissipation_is_the_limited_acoustic_jump():
+    """Zhang, Hu & Adams (2017): Π = Z̄ β ΔU / (ρ_i ρ_j), β = min(3 ΔU / c̄, 1), ΔU the
+    approach speed along the pair axis: quadratic in ΔU for weak compression, the full
+    acoustic impedance for strong compression, and the Monaghan term added to it only
+    between fluid particles."""
+    from sphstudy.numerics.corrections import pair_dissipation, riemann_dissipation
+    rho, c, r = 1000.0, 50.0, 0.01
+    weak = riemann_dissipation(r, -0.1 * r, rho, rho, c, c)          # ΔU = 0.1 m/s
+    assert weak == pytest.approx(rho * c * (3 * 0.1 / c) * 0.1 / rho**2, rel=1e-12)
+    assert riemann_dissipation(r, -0.2 * r, rho, rho, c, c) == pytest.approx(4 * weak)
+    strong = riemann_dissipation(r, -40.0 * r, rho, rho, c, c)        # 3 ΔU > c: β = 1
+    assert strong == pytest.approx(c * 40.0 / rho, rel=1e-12)
+    prm = simulation("dam_break", spacing=0.05, correction="riemann").prm
+    assert pair_dissipation(prm, False, 7.0, r, -0.1 * r, rho, rho, c, c) == pytest.approx(
+        7.0 + weak)
+    assert pair_dissipation(prm, True, 7.0, r, -0.1 * r, rho, rho, c, c) == 7.0
+    other = simulation("dam_break", spacing=0.05, correction="rusanov").prm
+    assert pair_dissipation(other, False, 7.0, r, -0.1 * r, rho, rho, c, c) == 7.0

@@ -28,8 +28,8 @@ def test_the_plan_has_one_unique_run_per_committed_table_row():
         mine = [r for r in runs if r.experiment == experiment]
         rows = len(pd.read_csv(tables / table))
         # one row per run, the stress groups one row per case of their sweep
-        expected = (len(mine) if experiment != "stress"
-                    else len(evidence.stress_cases(STRESS, CORRECTION_NAMES)))
+        expected = (len(mine) if experiment != "stress" else len(evidence.stress_cases(
+            STRESS, STRESS.get("corrections", CORRECTION_NAMES))))
         assert rows == expected, experiment
 
 

@@ -6,10 +6,10 @@ hooks, so the pair loops and the time loop never name a correction:
 
 * a density-diffusion term in the continuity equation, summed pair by pair
   (:func:`diffusion_active`, :func:`diffusion_pair`) and scaled once per particle
-  (:func:`diffusion_rate`): ``rusanov``, ``delta``;
+  (:func:`diffusion_rate`): ``rusanov``, ``delta``, ``riemann`` (its u* is the Rusanov flux);
 * a change of an approaching pair's dissipation Π_ij in the momentum equation
-  (:func:`pair_dissipation`), e.g. a Riemann solver's in place of the artificial
-  viscosity: none of the corrections so far;
+  (:func:`pair_dissipation`): ``riemann`` adds the limited Riemann pressure
+  (:func:`riemann_dissipation`) between fluid particles;
 * a periodic re-initialisation after a step (:func:`periodic_correction`): ``shepard``.
 
 A new correction adds its code to the table and its branch here.
@@ -19,7 +19,11 @@ import math
 
 from numba import njit, prange
 
-from ..state import CORRECTION_DELTA, CORRECTION_RUSANOV, CORRECTION_SHEPARD
+from ..state import (CORRECTION_DELTA, CORRECTION_RIEMANN, CORRECTION_RUSANOV,
+                     CORRECTION_SHEPARD)
+
+#: η of the low-dissipation limiter β = min(η ΔU / c̄, 1) (Zhang, Hu & Adams 2017)
+RIEMANN_LIMITER = 3.0
 from .neighbors import cell_window, row_span, window_row
 from .smoothing import wendland_c2
 
@@ -62,7 +66,7 @@ def diffusion_active(prm, wall_pass):
     δ-SPH diffuses between fluid particles only (a wall's extrapolated density is not a
     fluid state to diffuse towards); the Rusanov flux acts across walls too.
     """
-    if prm.correction == CORRECTION_RUSANOV:
+    if prm.correction == CORRECTION_RUSANOV or prm.correction == CORRECTION_RIEMANN:
         return True
     return prm.correction == CORRECTION_DELTA and not wall_pass
 
@@ -74,16 +78,16 @@ def diffusion_pair(f, r2, rz, rho_i, rho_j, p_i, pr_j, m_j, prm):
     f: kernel gradient factor F; r2 = |r_ij|² (m²); rz = z_i − z_j (m); p_i (Pa) and
     pr_j = p_j/ρ_j² of the neighbour's packed row; m_j (kg, kg/m in 2D).
     """
-    if prm.correction == CORRECTION_RUSANOV:
+    if prm.correction == CORRECTION_RUSANOV or prm.correction == CORRECTION_RIEMANN:
         return rusanov_diffusion(f, r2, rz, p_i, pr_j * rho_j * rho_j, m_j, prm)
     return delta_diffusion(f, rz, rho_i, rho_j, m_j, prm)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def diffusion_rate(prm, total, rho_i, cs_i):
-    """dρ_i/dt (kg/m³/s) of the summed pair terms ``total``: ε/(ρ_i c_i) × Σ (Rusanov) or
-    2 δ h c0 / ρ_i × Σ (δ-SPH)."""
-    if prm.correction == CORRECTION_RUSANOV:
+    """dρ_i/dt (kg/m³/s) of the summed pair terms ``total``: ε/(ρ_i c_i) × Σ (Rusanov,
+    riemann) or 2 δ h c0 / ρ_i × Σ (δ-SPH)."""
+    if prm.correction == CORRECTION_RUSANOV or prm.correction == CORRECTION_RIEMANN:
         return prm.correction_strength / (rho_i * cs_i) * total
     return 2.0 * prm.correction_strength / rho_i * total
 
@@ -91,14 +95,37 @@ def diffusion_rate(prm, total, rho_i, cs_i):
 @njit(cache=True, error_model="numpy", inline="always")
 def pair_dissipation(prm, wall_pair, monaghan, r, vr, rho_i, rho_j, cs_i, cs_j):
     """Π_ij (m⁵/(kg s²)) of an approaching pair under the active correction: ``monaghan``
-    (the artificial viscosity with the pair's α) for every correction of the table so far.
+    (the artificial viscosity with the pair's α), plus for ``riemann`` between fluid
+    particles the limited Riemann pressure (:func:`riemann_dissipation`).
 
-    A correction that replaces or adds a momentum dissipation returns its own here, from
-    the pair's distance r (m), vr = v_ij · r_ij (m²/s, negative), densities (kg/m³) and
-    sound speeds (m/s); ``wall_pair`` tells fluid–wall pairs (whose forces the walls feel
-    through the same function) from fluid–fluid ones.
+    Inputs: the pair's distance r (m), vr = v_ij · r_ij (m²/s, negative), densities
+    (kg/m³) and sound speeds (m/s); ``wall_pair`` tells fluid–wall pairs (whose forces the
+    walls feel through the same function) from fluid–fluid ones.  Wall pairs keep the
+    wall's α only: a Riemann jump along the pair axis against a body sliding past the
+    water would drag it, and the wall form that mirrors only the normal velocity (Zhang et
+    al. 2017) needs wall normals.
     """
+    if prm.correction == CORRECTION_RIEMANN and not wall_pair:
+        return monaghan + riemann_dissipation(r, vr, rho_i, rho_j, cs_i, cs_j)
     return monaghan
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def riemann_dissipation(r, vr, rho_i, rho_j, cs_i, cs_j):
+    """Π_ij of the acoustic Riemann solution along the pair axis with the low-dissipation
+    limiter of Zhang, Hu & Adams (2017, J. Comput. Phys. 335), for an approaching pair.
+
+    With the axis from i to j, ΔU = U_L − U_R = −v_ij·r_ij / |r_ij| = −vr / r > 0 (m/s);
+    the linearised solution gives p* = p̄ + ½ Z̄ β ΔU, Z̄ = ρ̄ c̄, β = min(η ΔU / c̄, 1),
+    η = :data:`RIEMANN_LIMITER`: no dissipation in expansion, dissipation growing as the
+    square of the velocity jump in weak compression (β ≪ 1) and the full acoustic impedance
+    in strong compression.  In the momentum equation's symmetric form its share is
+    Π_ij = 2 (p* − p̄) / (ρ_i ρ_j) = Z̄ β ΔU / (ρ_i ρ_j) (m⁵/(kg s²)).
+    """
+    du = -vr / r
+    c = 0.5 * (cs_i + cs_j)
+    beta = min(RIEMANN_LIMITER * du / c, 1.0)
+    return 0.5 * (rho_i + rho_j) * c * beta * du / (rho_i * rho_j)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
