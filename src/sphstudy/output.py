@@ -4,7 +4,8 @@ writer of every file the project writes (netCDF, CSV, PNG, VTU, checkpoints).
 A run dataset has diagnostics on ``time``, gauge/contact/body records on ``time``
 (``LOADS``), particle snapshots on ``snapshot_time × particle × axis``, SI units in the
 attributes and the full config as JSON in ``attrs["config"]``, read back by
-:func:`run_config_of` (and its two views :func:`scene_params`, :func:`solver_settings`).
+:func:`run_config_of` (and its two views :func:`scene_params`, :func:`solver_settings`);
+a study file's shared scene parameters by :func:`study_scene_params`.
 """
 
 from __future__ import annotations
@@ -60,6 +61,12 @@ def scene_params(ds: xr.Dataset) -> dict:
 def solver_settings(ds: xr.Dataset) -> dict:
     """The solver settings a run dataset was made with."""
     return run_config_of(ds)["solver"]
+
+
+def study_scene_params(ds: xr.Dataset) -> dict:
+    """The scene parameters shared by the runs of a study file (its ``scene_params``
+    attribute, written by :func:`sphstudy.study.filter_run` without the resolution)."""
+    return json.loads(ds.attrs["scene_params"])
 
 
 def run_dataset(config, scene, sim, *, times, records, loads, snapshot_times, snapshots,

@@ -3,7 +3,6 @@ gauge vs contact pressure.  Pressures are shown in kPa, times in ms."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -221,7 +220,3 @@ def _finest(ds: xr.Dataset) -> float:
     """The finest resolution value of a study dataset (its scene says which way)."""
     return get_scene(ds.attrs["scene"]).finest(ds.resolution.values)
 
-
-def scene_params(ds: xr.Dataset) -> dict:
-    """Scene parameters shared by the runs of a study dataset (its ``scene_params``)."""
-    return json.loads(ds.attrs["scene_params"])

@@ -4,10 +4,11 @@ import contextlib
 import pandas as pd
 import xarray as xr
 
-from sphstudy.report import plot_peaks_vs_ratio, reference_band, scene_params
+from sphstudy.output import study_scene_params
+from sphstudy.report import plot_peaks_vs_ratio, reference_band
 
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     with xr.open_dataset(snakemake.input.study) as ds:
-        band = reference_band(ds.attrs["scene"], scene_params(ds))
+        band = reference_band(ds.attrs["scene"], study_scene_params(ds))
     plot_peaks_vs_ratio(pd.read_csv(snakemake.input.peaks), gauge=snakemake.wildcards.gauge,
                         band=band, out=snakemake.output[0])
