@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from sphstudy.geometry import (box_particles, lattice_block, polygon_layers, wall_layers, wall_shell,
-                               whole_spacings)
+from sphstudy.geometry import (box_particles, lattice_block, polygon_body_layers, wall_layers,
+                               wall_shell, whole_spacings)
 
 
 def test_lattice_and_shell_counts():
@@ -26,7 +26,7 @@ def test_polygon_layers_cover_a_wedge_without_gaps():
     verts = np.array([[0.0, 0.0], [c, c * np.tan(beta)], [c, 0.2], [-c, 0.2],
                       [-c, c * np.tan(beta)]])
     dx = 0.01
-    pts = polygon_layers(verts, dx, 3)
+    pts = polygon_body_layers(verts, dx, 3)
     # each layer sits (k + ½)Δx from the lower faces: distance of particles to the
     # right face line z = x tan β, measured along its normal
     d = (pts[:, 1] - pts[:, 0] * np.tan(beta)) * np.cos(beta)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import lattice_block, polygon_layers, wall_layers, wall_shell, whole_spacings
+from ..geometry import lattice_block, polygon_body_layers, wall_layers, wall_shell, whole_spacings
 from .base import BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
 
 
@@ -75,7 +75,7 @@ def build_wedge(p: WedgeParams, solver: SolverSettings) -> SceneDescription:
         verts = half
     else:
         verts = [[-c_end, chine_z], [0.0, 0.0], [c_end, chine_z], [c_end, top], [-c_end, top]]
-    local = polygon_layers(np.array(verts), dx, layers)
+    local = polygon_body_layers(np.array(verts), dx, layers)
     # whole spacings: the calm surface at z = 0 where the keel starts, and a full model's
     # lattice symmetric about the keel
     (_, bottom), (width, _) = whole_spacings((0.0, -p.tank_depth * c_end),
