@@ -20,8 +20,9 @@ from .config import RunConfig, SolverConfig, make_run_config
 from .diagnostics import SimulationDiverged
 from .fields import ConfigError
 from .run import run
-from .scenes import SCENES, Scene, build_scene, register
+from .scenes import SCENES, Scene, build_scene, load_scene_file, register, scene_from_file
 from .solver import Simulation
 
 __all__ = ["ConfigError", "RunConfig", "SCENES", "Scene", "Simulation", "SimulationDiverged",
-           "SolverConfig", "__version__", "build_scene", "make_run_config", "register", "run"]
+           "SolverConfig", "__version__", "build_scene", "load_scene_file", "make_run_config",
+           "register", "run", "scene_from_file"]

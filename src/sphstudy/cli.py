@@ -1,4 +1,5 @@
-"""Command line: ``sphstudy run SCENE --set key=value … --out FILE.nc`` and ``sphstudy scenes``."""
+"""Command line: ``sphstudy run SCENE --set key=value … --out FILE.nc`` and ``sphstudy scenes``;
+SCENE is a registered name or a YAML scene file (``path/to/scene.yaml``)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from pathlib import Path
 from ._version import __version__
 from .config import SolverConfig
 from .fields import ConfigError, describe
-from .scenes import SCENES, get_scene, import_scene_module
+from .scenes import SCENES, get_scene, import_scene_module, resolve_scene
 
 
 def _parse_sets(items: list[str]) -> dict[str, str]:
@@ -67,8 +68,8 @@ def _cmd_scenes(args) -> int:
         for name, scene in sorted(SCENES.items()):
             print(f"{name:14s} {scene.summary}")
         return 0
-    scene = get_scene(args.describe)
-    print(f"scene {args.describe}: {scene.summary}")
+    scene = get_scene(resolve_scene(args.describe))
+    print(f"scene {scene.name}: {scene.summary}")
     print(f"parameters (set with --set key=value; resolution: {scene.RESOLUTION})")
     for name, default, unit, allowed, doc in describe(scene.Params):
         print(f"  {name:18s} default {default!s:10s} {allowed:24s} {doc}")
@@ -93,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-v", "--verbose", action="store_true", help="same as --log-level debug")
     sub = parser.add_subparsers(dest="command", required=True)
     p_run = sub.add_parser("run", help="run one scene and write a netCDF file")
-    p_run.add_argument("scene")
+    p_run.add_argument("scene", help="a scene name (sphstudy scenes) or a YAML scene file")
     p_run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                        help="scene parameter or solver setting (repeatable)")
     p_run.add_argument("--out", required=True, help="output netCDF file (.nc)")
@@ -116,7 +117,7 @@ def build_parser() -> argparse.ArgumentParser:
                        metavar="MODULE", help="import a module or .py file that registers "
                        "scenes (sphstudy.scenes.register) first (repeatable)")
     p_sc = sub.add_parser("scenes", help="list scenes or describe one")
-    p_sc.add_argument("--describe", metavar="NAME")
+    p_sc.add_argument("--describe", metavar="NAME", help="a scene name or a YAML scene file")
     p_sc.add_argument("--import", dest="imports", action="append", default=[], metavar="MODULE",
                       help="import a module or .py file that registers scenes first")
     p_sc.set_defaults(func=_cmd_scenes)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .fields import ConfigError, describe, parse_value, spec, validate
-from .scenes import Scene, get_scene
+from .scenes import Scene, get_scene, resolve_scene
 from .state import CORRECTION_NAMES, CORRECTIONS
 
 __all__ = ["ConfigError", "RunConfig", "SolverConfig", "check_fits_memory", "describe",
@@ -131,14 +131,14 @@ class RunConfig:
 
 
 def make_run_config(scene: str | Scene, overrides: dict[str, Any] | None = None) -> RunConfig:
-    """Validated :class:`RunConfig` for ``scene`` (a registered name or a :class:`Scene`)
-    with ``overrides`` (key → value or string).
+    """Validated :class:`RunConfig` for ``scene`` (a registered name, a YAML scene file,
+    which is then registered, or a :class:`Scene`) with ``overrides`` (key → value or string).
 
     Keys name a scene parameter or a :class:`SolverConfig` field; an unknown key
     raises :class:`ConfigError` with the closest known names.  The scene's
     ``SOLVER_DEFAULTS`` apply unless overridden.
     """
-    sc = get_scene(scene) if isinstance(scene, str) else scene
+    sc = get_scene(resolve_scene(scene)) if isinstance(scene, str) else scene
     scene_fields = {f.name: f for f in dataclasses.fields(sc.Params)}
     solver_fields = {f.name: f for f in dataclasses.fields(SolverConfig)}
     scene_kw: dict[str, Any] = {}

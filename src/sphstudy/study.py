@@ -24,7 +24,7 @@ from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
 from ._version import __version__
 from .accuracy import ideal_gauge_reading, reference_band
 from .output import atomic_output, scene_params, study_scene_params, write_netcdf
-from .scenes import SCENES, get_scene, import_scene_module
+from .scenes import SCENES, get_scene, import_scene_module, load_scene_file
 
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
 
@@ -61,10 +61,17 @@ def parse_filter(name: str) -> tuple[str, float]:
 
 
 def import_study_scenes(study: dict) -> None:
-    """Import the study's ``scene_modules`` (modules or ``.py`` files that register scenes
-    with :func:`sphstudy.scenes.register`), so that its scenes are known in this process."""
+    """Make the study's scenes known in this process: import its ``scene_modules`` (modules
+    or ``.py`` files that register scenes with :func:`sphstudy.scenes.register`) and read
+    the scene files of entries with a ``file`` (registered under the entry's name)."""
     for name in study.get("scene_modules", []):
         import_scene_module(str(name))
+    for name, entry in study.get("scenes", {}).items():
+        if isinstance(entry, dict) and entry.get("file"):
+            try:
+                load_scene_file(str(entry["file"]), name=str(name))
+            except ConfigError as exc:
+                raise ConfigError(f"study scene {name!r}: {exc}") from None
 
 
 def study_runs(study: dict) -> list[StudyRun]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: Martin & Moyce (1952), n² = 2 column (height 2a): surge front Z = x/a against
@@ -162,3 +164,27 @@ def zhao_faltinsen_peak_pressure(velocity: float, *, rho0: float = 1000.0) -> fl
     """Peak pressure of the Zhao–Faltinsen similarity solution at 10° deadrise, Pa (≈ 350 kPa
     at 3 m/s)."""
     return 0.5 * rho0 * velocity ** 2 * ZHAO_FALTINSEN_CP_10DEG
+
+
+#: Slamming coefficient C_s = F / (½ ρ V² D) of a circular cylinder (diameter D) entering
+#: calm water at constant speed V, at small penetration: von Kármán's (1929) momentum theory,
+#: F = π ρ V² R, which neglects the water's pile-up, gives π; Wagner's (1932), with the
+#: pile-up (wetted half-width 2√(R V t) against √(2 R V t)), gives 2π.
+VON_KARMAN_CYLINDER_CS = math.pi
+WAGNER_CYLINDER_CS = 2.0 * math.pi
+
+
+def campbell_weynberg_cs(penetration, diameter: float):
+    """Campbell & Weynberg's (1980) fit to their drop tests of a cylinder,
+    C_s = 5.15 / (1 + 8.5 s/D) + 0.275 s/D for penetration s (m) and diameter D (m).
+
+    It starts at 5.15, between von Kármán's π and Wagner's 2π, and falls with s/D."""
+    r = np.asarray(penetration, float) / diameter
+    return 5.15 / (1.0 + 8.5 * r) + 0.275 * r
+
+
+def cylinder_slamming_coefficient(force, velocity: float, diameter: float, *,
+                                  rho0: float = 1000.0):
+    """C_s = F / (½ ρ V² D) of a vertical force per unit length F (N/m) on a cylinder of
+    diameter D (m) entering at V (m/s)."""
+    return np.asarray(force, float) / (0.5 * rho0 * velocity ** 2 * diameter)

@@ -34,6 +34,10 @@ properties:
       required: [resolutions]
       additionalProperties: false
       properties:
+        file:
+          type: string
+          description: a YAML scene file (relative to the working directory) read as this
+            scene, instead of a registered scene of this name
         resolutions:
           type: array
           minItems: 1

@@ -4,6 +4,9 @@ import contextlib
 import xarray as xr
 
 from sphstudy.report import plot_gauge_vs_contact, plot_histories
+from sphstudy.study import import_study_scenes
+
+import_study_scenes(snakemake.config)   # scenes of scene_modules and scene files
 
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     kw = dict(gauge=snakemake.wildcards.gauge, ratio=float(snakemake.params.ratio),

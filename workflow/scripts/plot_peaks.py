@@ -8,6 +8,9 @@ from sphstudy.output import study_scene_params
 from sphstudy.accuracy import reference_band
 from sphstudy.report import plot_peaks_vs_ratio
 from sphstudy.scenes import get_scene
+from sphstudy.study import import_study_scenes
+
+import_study_scenes(snakemake.config)   # scenes of scene_modules and scene files
 
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     with xr.open_dataset(snakemake.input.study) as ds:

@@ -19,6 +19,7 @@ from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, Segment
 from .dam_break import DamBreak
 from .ditching import Ditching
 from .flat_plate import FlatPlate
+from .from_file import FileScene, is_scene_file, scene_from_file
 from .hydrostatic import Hydrostatic
 from .wedge import Wedge
 
@@ -80,6 +81,30 @@ def import_scene_module(name: str) -> None:
         raise ConfigError(f"scene module {name!r}: cannot be imported ({exc})") from None
 
 
+def load_scene_file(path, *, name: str | None = None) -> Scene:
+    """Read the YAML scene file ``path`` (:func:`~sphstudy.scenes.from_file.scene_from_file`)
+    and register it; returns the scene.
+
+    Reading a file again replaces the scene it registered before (the file may have
+    changed); a name taken by a scene that did not come from a file raises
+    :class:`ConfigError`.
+    """
+    scene = scene_from_file(path, name=name)
+    old = SCENES.get(scene.name)
+    if old is not None and not isinstance(old, FileScene):
+        raise ConfigError(f"{path}: field 'name' = {scene.name!r}: taken by the scene "
+                          f"'{scene.name}' ({old.summary}); give the file another name")
+    return register(scene, replace=True)
+
+
+def resolve_scene(name: str) -> str:
+    """The registered name of ``name``: a scene file path (``.yaml``/``.yml``) is read and
+    registered first; any other name must be registered (:class:`ConfigError` if not)."""
+    if is_scene_file(name):
+        return load_scene_file(name).name
+    return get_scene(name).name
+
+
 def build_scene(name: str, params, solver: SolverSettings) -> SceneDescription:
     """Build the registered scene ``name`` from its validated parameters and the solver
     settings (``h_factor`` sizes the wall layers, ``gravity`` the hydrostatic start)."""
@@ -89,6 +114,7 @@ def build_scene(name: str, params, solver: SolverSettings) -> SceneDescription:
 for _scene in (Hydrostatic(), DamBreak(), Wedge(), FlatPlate(), Ditching()):
     register(_scene)
 
-__all__ = ["BodySpec", "GaugeSpec", "Motion", "SCENES", "Scene", "SceneDescription",
-           "SegmentSpec", "SolverSettings", "build_scene", "frozen_array", "get_scene",
-           "import_scene_module", "register"]
+__all__ = ["BodySpec", "FileScene", "GaugeSpec", "Motion", "SCENES", "Scene",
+           "SceneDescription", "SegmentSpec", "SolverSettings", "build_scene", "frozen_array",
+           "get_scene", "import_scene_module", "is_scene_file", "load_scene_file", "register",
+           "resolve_scene", "scene_from_file"]
