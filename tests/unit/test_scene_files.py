@@ -368,3 +368,57 @@ def test_a_scene_file_runs_in_a_study_config(tmp_path):
     cfg["scenes"]["l_tank"]["file"] = str(write(tmp_path, bad, "bad.yaml"))
     with pytest.raises(ConfigError, match=r"study scene 'l_tank'.*'spacng'"):
         study.check_study(cfg)
+
+
+def _floating_box(mass: float) -> dict:
+    # a 0.2 m × 0.12 m box, its bottom 0.06 m under the calm surface of a 1 m × 0.6 m tank,
+    # faces on cell boundaries (Δx = 0.02 m), free to heave
+    return {"name": "floating_box", "dimension": 2, "spacing": 0.02,
+            "water": {"lo": [0.0, -0.6], "hi": [1.0, 0.0]},
+            "tank": {"walls": ["bottom", "left", "right"]},
+            "body": {"shape": {"polygon": [[-0.1, -0.06], [0.1, -0.06], [0.1, 0.06],
+                                           [-0.1, 0.06]]},
+                     "position": [0.5, 0.0],
+                     "motion": {"free": ["z"], "mass": mass}},
+            "u_max": 3.43, "end_time": 1.0, "sample_rate": 20.0}
+
+
+@pytest.mark.slow
+def test_a_free_body_at_its_archimedes_draft_floats_in_place(tmp_path):
+    # Archimedes: a box of mass ρ0 × (0.2 m × 0.06 m) per unit depth = 12 kg/m, its bottom
+    # 0.06 m under the surface, is in equilibrium.  Free in heave for 1 s (4 √(0.06/g)
+    # heave periods and more), it stays within a tenth of a spacing of its start, and the
+    # water's mean vertical force over the last half second carries its weight within 2 %
+    # (the force oscillates with the tank's acoustic and heave modes).  Heavier by a third,
+    # the same box sinks: the test tells a floating body from a stuck one
+    ds = sphstudy.run(str(write(tmp_path, _floating_box(12.0))), progress=False)
+    z = ds.body_position.isel(body=0).sel(axis="z").values
+    assert np.abs(z - z[0]).max() < 0.1 * 0.02
+    fz = ds.body_force.isel(body=0).sel(axis="z").isel(time=slice(-10, None)).mean("time")
+    assert abs(float(fz) / (12.0 * 9.81) - 1) < 0.02
+    heavy = sphstudy.run(str(write(tmp_path, _floating_box(16.0), "heavy.yaml")),
+                         progress=False, end_time=0.3)
+    zh = heavy.body_position.isel(body=0).sel(axis="z").values
+    assert zh[-1] - zh[0] < -0.005
+
+
+@pytest.mark.slow
+def test_a_body_follows_its_motion_table(tmp_path):
+    # t, x, z of the shape's origin and its pitch: the body sits on the table's straight
+    # lines at every sample (linear interpolation, exact up to round-off)
+    (tmp_path / "motion.csv").write_text("t,x,z,pitch\n0,0.5,0.1,0\n0.05,0.5,0.05,5\n"
+                                         "0.1,0.52,0.0,5\n")
+    d = _floating_box(12.0)
+    d["body"]["motion"] = {"table": "motion.csv"}
+    del d["body"]["position"]
+    d["end_time"] = 0.1
+    d["sample_rate"] = 200.0
+    ds = sphstudy.run(str(write(tmp_path, d)), progress=False)
+    t = ds.time.values
+    pos = ds.body_position.isel(body=0)
+    np.testing.assert_allclose(pos.sel(axis="x"), np.interp(t, [0, 0.05, 0.1], [0.5, 0.5, 0.52]),
+                               atol=1e-12)
+    np.testing.assert_allclose(pos.sel(axis="z"), np.interp(t, [0, 0.05, 0.1], [0.1, 0.05, 0.0]),
+                               atol=1e-12)
+    np.testing.assert_allclose(ds.body_angle.isel(body=0),
+                               np.radians(np.interp(t, [0, 0.05, 0.1], [0, 5, 5])), atol=1e-12)
