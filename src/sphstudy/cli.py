@@ -31,7 +31,7 @@ def _import(args) -> None:
 
 def _cmd_run(args) -> int:
     from .config import make_run_config
-    from .output import write_netcdf, write_vtk
+    from .output import partial_path, write_netcdf, write_vtk
     from .run import run
 
     _import(args)
@@ -51,8 +51,10 @@ def _cmd_run(args) -> int:
         ds = run(config, checkpoint=args.checkpoint, resume=args.resume,
                  checkpoint_wall=args.checkpoint_every,
                  checkpoint_sim=args.checkpoint_sim,
-                 frames=args.vtk_frames if args.vtk else None)
+                 frames=args.vtk_frames if args.vtk else None,
+                 partial=partial_path(args.out))
     write_netcdf(ds, args.out)
+    partial_path(args.out).unlink(missing_ok=True)
     if args.vtk:
         write_vtk(ds, args.vtk)
     if args.checkpoint:

@@ -137,7 +137,12 @@ def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads
         data[name] = xr.DataArray(np.array([r[name] for r in records]), dims="time",
                                   attrs={"units": _unit(unit, scene.dimension),
                                          "long_name": long_name, **_depth_comment(unit)})
-    stack = {k: np.stack([s[k] for s in snapshots]) for k in snapshots[0]}
+    dim, n = scene.dimension, scene.n_fluid
+    if snapshots:
+        stack = {k: np.stack([s[k] for s in snapshots]) for k in snapshots[0]}
+    else:                     # a run file written while the run goes, before its first one
+        stack = {"position": np.zeros((0, n, dim)), "velocity": np.zeros((0, n, dim)),
+                 "pressure": np.zeros((0, n)), "density": np.zeros((0, n))}
     for name, unit, dims in (("position", "m", ("snapshot_time", "particle", "axis")),
                              ("velocity", "m/s", ("snapshot_time", "particle", "axis")),
                              ("pressure", "Pa", ("snapshot_time", "particle")),
@@ -201,11 +206,19 @@ def atomic_output(path: str | os.PathLike):
         raise
 
 
-def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+def partial_path(path: str | os.PathLike) -> Path:
+    """Where a run writing ``FILE.nc`` keeps what it has so far: ``FILE.partial.nc``."""
+    path = Path(path)
+    return path.with_name(path.name[:-3] + ".partial.nc" if path.name.endswith(".nc")
+                          else path.name + ".partial.nc")
+
+
+def write_netcdf(ds: xr.Dataset, path: str | os.PathLike, *, compress: bool = True) -> Path:
     """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename),
-    its numeric variables zlib-compressed (lossless, level 4)."""
+    its numeric variables zlib-compressed (lossless, level 4) unless ``compress`` is false
+    (the partial files a run rewrites while it goes)."""
     encoding = {name: {"zlib": True, "complevel": 4} for name, v in ds.data_vars.items()
-                if v.dtype.kind in "fiub" and v.ndim > 0}
+                if compress and v.dtype.kind in "fiub" and v.ndim > 0}
     with atomic_output(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
     return Path(path)

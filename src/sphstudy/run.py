@@ -17,7 +17,7 @@ from .checkpoint import load_checkpoint, restore_simulation, save_checkpoint
 from .config import RunConfig, check_fits_memory, make_run_config
 from .diagnostics import sample_diagnostics
 from .fields import ConfigError
-from .output import run_dataset
+from .output import run_dataset, write_netcdf
 from .scenes import build_scene
 from .solver import Simulation, acoustic_time_step, set_threads
 
@@ -79,7 +79,8 @@ def _snapshot(sim: Simulation) -> dict[str, np.ndarray]:
 def run(config: RunConfig | str, *, progress: bool | None = None,
         checkpoint: str | None = None, checkpoint_wall: float = 600.0,
         checkpoint_sim: float | None = None, resume: bool = False,
-        frames: int | None = None, **overrides) -> xr.Dataset:
+        frames: int | None = None, partial: str | Path | None = None,
+        **overrides) -> xr.Dataset:
     """Run one simulation and return its results.
 
     Parameters
@@ -98,6 +99,12 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
         Where ``snapshot_interval`` is 0 (the default: the final state only), take this
         many snapshots evenly spaced over the run instead (the CLI's ``--vtk`` asks for
         20).
+    partial : str or Path, optional
+        A netCDF file (``FILE.partial.nc``, see :func:`~sphstudy.output.partial_path`) that
+        holds the result so far, in the final layout: rewritten atomically at each of the
+        progress lines (about ``PROGRESS_LINES`` per run) and each snapshot, so it opens
+        with xarray at any moment.  The caller removes it once the result is written; a
+        run that is killed leaves it behind.
     resume : bool
         Continue from ``checkpoint`` if it exists (bit for bit as if the run had
         not stopped, with the same thread count); a missing file starts afresh,
@@ -160,12 +167,22 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
         for k in range(first, targets.size):
             t = targets[k]
             steps = sim.advance_to(t)
+            stream = False
             if np.any(np.isclose(times, t, rtol=0, atol=1e-12)):
                 log.sample(sim, cfg)
                 if len(log.records) % every == 0 or k + 1 == targets.size:
                     watch.report(sim)
+                    stream = True
             if np.any(np.isclose(snaps, t, rtol=0, atol=1e-12)):
                 log.snapshots.append(_snapshot(sim))
+                stream = True
+            if partial is not None and stream and k + 1 < targets.size:
+                write_netcdf(run_dataset(
+                    config, scene, sim, times=times[:len(log.records)], records=log.records,
+                    loads=log.loads, snapshot_times=snaps[:len(log.snapshots)],
+                    snapshots=log.snapshots, threads=threads,
+                    wall_time=wall_before + _time.perf_counter() - wall0),
+                    partial, compress=False)
             bar.update(float(t) - bar.n)
             bar.set_postfix(steps=sim.steps, last=steps, refresh=False)
             now = _time.perf_counter()

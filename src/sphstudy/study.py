@@ -23,7 +23,7 @@ from .config import ConfigError, RunConfig, make_run_config
 from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
 from ._version import __version__
 from .accuracy import ideal_gauge_reading, reference_band
-from .output import atomic_output, scene_params, study_scene_params, write_netcdf
+from .output import atomic_output, partial_path, scene_params, study_scene_params, write_netcdf
 from .scenes import SCENES, get_scene, import_scene_module, load_scene_file
 
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
@@ -140,8 +140,9 @@ def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int,
 
     While it runs, the complete state is checkpointed every ``checkpoint_every``
     wall seconds to ``<out>.ckpt.npz``; a run that was killed resumes from there
-    (bit for bit) when started again.  The checkpoint is removed once the run
-    file is written.
+    (bit for bit) when started again.  While it runs, ``<out stem>.partial.nc`` holds the
+    result so far (:func:`sphstudy.run.run`'s ``partial``).  The checkpoint and the partial
+    file are removed once the run file is written.
     """
     from .run import run as run_scene
 
@@ -150,9 +151,10 @@ def simulate(study: dict, run: StudyRun, *, out: str | Path, threads: int,
     if checkpoint.exists():
         print(f"resuming from checkpoint {checkpoint}", file=sys.stderr)
     ds = run_scene(run_config(study, run, threads=threads), checkpoint=str(checkpoint),
-                   checkpoint_wall=checkpoint_every, resume=True)
+                   checkpoint_wall=checkpoint_every, resume=True, partial=partial_path(out))
     path = write_netcdf(ds, out)
     checkpoint.unlink(missing_ok=True)
+    partial_path(out).unlink(missing_ok=True)
     return path
 
 

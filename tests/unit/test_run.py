@@ -38,3 +38,41 @@ def test_outputs_get_the_users_umask_not_the_temporary_files_0600(tmp_path, umas
         os.umask(old)
     assert (nc.stat().st_mode & 0o777) == mode
     assert ((tmp_path / "b.csv").stat().st_mode & 0o777) == mode
+
+
+def test_a_running_run_streams_its_samples_to_a_partial_file(tmp_path):
+    # while `sphstudy run` goes, FILE.partial.nc is rewritten atomically at each progress
+    # line and snapshot: it opens with xarray at any moment and holds the samples so far on
+    # the final file's time axis; once FILE.nc is written the partial file is gone
+    import subprocess
+    import sys
+    import time
+
+    import xarray as xr
+
+    out = tmp_path / "dam.nc"
+    partial = tmp_path / "dam.partial.nc"
+    cmd = [sys.executable, "-m", "sphstudy.cli", "run", "dam_break", "--set", "spacing=0.01",
+           "--set", "end_time=0.4", "--set", "snapshot_interval=0.1", "--set", "threads=1",
+           "--quiet", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    seen = []
+    while proc.poll() is None:
+        if partial.exists():
+            try:
+                with xr.open_dataset(partial) as ds:
+                    seen.append((ds.sizes["time"], float(ds.time[-1]),
+                                 ds.sizes["snapshot_time"]))
+            except FileNotFoundError:          # renamed away between exists() and open
+                pass
+        time.sleep(0.05)
+    _, err = proc.communicate()
+    assert proc.returncode == 0, err
+    assert len(seen) >= 2 and seen[0][1] < 0.4
+    assert all(b >= a for a, b in zip(seen, seen[1:]))       # it grows
+    with xr.open_dataset(out) as ds:
+        final_time = ds.time.values
+        assert ds.sizes["snapshot_time"] == 4
+    n, t_last, _ = seen[-1]
+    np.testing.assert_allclose(final_time[n - 1], t_last)    # the same time axis
+    assert not partial.exists()
