@@ -1,5 +1,6 @@
 # make test   — create .venv if missing, install sphstudy into it, run the test suite
-# make study  — the default Snakemake sensitivity study (config/config.yaml) into results/
+# make study  — the default Snakemake sensitivity study (config/config.yaml) into results/,
+#               with its HTML report results/report.html
 # make demo   — run the demo scene (2D dam break) into results/
 # make bench  — throughput benchmark (writes benchmarks/results/throughput.json)
 PYTHON ?= python3
@@ -19,8 +20,10 @@ $(BIN)/.installed: pyproject.toml constraints.txt
 test: $(BIN)/.installed
 	$(BIN)/python -m pytest -q
 
+# the study, then its HTML report (every plot with its caption) beside the results
 study: $(BIN)/.installed
 	$(BIN)/snakemake --cores 2
+	$(BIN)/snakemake --report results/report.html
 
 demo: $(BIN)/.installed
 	$(BIN)/sphstudy run dam_break --out results/dam_break.nc --vtk results/dam_break_vtk

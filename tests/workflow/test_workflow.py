@@ -60,6 +60,14 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
                                  "snapshot_time": {"step_tank": 0.05}})
     dry = _snakemake(tmp, "-n", "--cores", "2", "--configfile", user).stdout
     assert "step_tank/runs/spacing0.04_none.nc" in dry
+    # so does a scene file, under the name the study gives it
+    files = _write_config(tmp, "files.yaml",
+                          scenes={"my_wedge": {"file": "examples/wedge10.yaml",
+                                               "resolutions": [0.01]}},
+                          report={"ratio": 2, "filter": "raw", "gauges": {"my_wedge": ["P2"]},
+                                  "snapshot_time": {"my_wedge": 0.01}})
+    dry = _snakemake(tmp, "-n", "--cores", "2", "--configfile", files).stdout
+    assert "my_wedge/runs/spacing0.01_none.nc" in dry
     # the evidence rules are not part of `all`; they run by name
     dry = _snakemake(tmp, "-n", "--cores", "2", "evidence").stdout
     assert "cost_vs_error" in dry and "stability" in dry
