@@ -137,19 +137,35 @@ def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads
         data[name] = xr.DataArray(np.array([r[name] for r in records]), dims="time",
                                   attrs={"units": _unit(unit, scene.dimension),
                                          "long_name": long_name, **_depth_comment(unit)})
-    dim, n = scene.dimension, scene.n_fluid
+    dim, n, nb = scene.dimension, scene.n_fluid, scene.n_boundary
     if snapshots:
         stack = {k: np.stack([s[k] for s in snapshots]) for k in snapshots[0]}
     else:                     # a run file written while the run goes, before its first one
-        stack = {"position": np.zeros((0, n, dim)), "velocity": np.zeros((0, n, dim)),
-                 "pressure": np.zeros((0, n)), "density": np.zeros((0, n))}
-    for name, unit, dims in (("position", "m", ("snapshot_time", "particle", "axis")),
-                             ("velocity", "m/s", ("snapshot_time", "particle", "axis")),
-                             ("pressure", "Pa", ("snapshot_time", "particle")),
-                             ("density", "kg/m^3", ("snapshot_time", "particle"))):
-        data[f"snapshot_{name}"] = xr.DataArray(stack[name], dims=dims, attrs={
-            "units": unit, "long_name": f"fluid particle {name}"
-            + (" relative to p0" if name == "pressure" else "")})
+        stack = {}
+        for prefix, m in (("", n), ("boundary_", nb)):
+            stack.update({f"{prefix}position": np.zeros((0, m, dim)),
+                          f"{prefix}velocity": np.zeros((0, m, dim)),
+                          f"{prefix}pressure": np.zeros((0, m)),
+                          f"{prefix}density": np.zeros((0, m))})
+    for prefix, index, what in (("", "particle", "fluid particle"),
+                                ("boundary_", "boundary_particle", "wall or body particle")):
+        for name, unit, vector in (("position", "m", True), ("velocity", "m/s", True),
+                                   ("pressure", "Pa", False), ("density", "kg/m^3", False)):
+            dims = ("snapshot_time", index, "axis") if vector else ("snapshot_time", index)
+            long_name = f"{what} {name}" + (" relative to p0" if name == "pressure" else "")
+            if prefix and name in ("pressure", "density"):
+                long_name += " (the wall state extrapolated from the fluid)"
+            data[f"snapshot_{prefix}{name}"] = xr.DataArray(
+                stack[prefix + name], dims=dims, attrs={"units": unit, "long_name": long_name})
+    # which structure each boundary particle belongs to: 0 a fixed wall, k + 1 body k
+    kind = np.zeros(nb, dtype=np.int32)
+    start = scene.n_wall
+    for k, body in enumerate(scene.bodies):
+        kind[start:start + body.local.shape[0]] = k + 1
+        start += body.local.shape[0]
+    data["boundary_body"] = xr.DataArray(kind, dims="boundary_particle", attrs={
+        "units": "1", "long_name": "structure of the boundary particle: 0 a fixed wall, "
+        "k + 1 the body k of the body coordinate"})
     c = sim.constants()
     ds = xr.Dataset(data, coords={
         "time": _time_coord("time", times, "simulated time"),
@@ -157,6 +173,9 @@ def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads
                                      "simulated time of the particle snapshot"),
         "particle": ("particle", np.arange(scene.n_fluid),
                      {"long_name": "fluid particle id", "units": "1"}),
+        "boundary_particle": ("boundary_particle", np.arange(nb),
+                              {"long_name": "wall and body particle index (walls first, "
+                                            "then each body's)", "units": "1"}),
         **_label_coords(axes)})
     ds.attrs.update({
         "Conventions": "CF-1.8", "title": f"sphstudy run of scene {scene.name}",
@@ -229,26 +248,38 @@ def write_vtk(ds: xr.Dataset, folder: str | os.PathLike) -> list[Path]:
     ``.pvd`` collection listing them with their physical times (s); returns the ``.vtu``
     paths.
 
-    Point data: velocity (m/s), pressure (Pa), density (kg/m³), the particle id and its
-    type (0: fluid).  2D positions are written with y = 0 so that ParaView shows the x–z
-    plane.  Open ``<scene>.pvd`` in ParaView to play the frames at their times.
+    Every frame holds the fluid and the wall and body particles.  Point data: velocity
+    (m/s), pressure (Pa), density (kg/m³) (for walls and bodies the extrapolated wall
+    state), the particle id (fluid ids, then n_fluid + the boundary index) and its type
+    (0 fluid, 1 fixed wall, 2 + k body k).  2D positions are written with y = 0 so that
+    ParaView shows the x–z plane.  Open ``<scene>.pvd`` in ParaView to play the frames at
+    their times.
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     paths = []
     n = ds.sizes["particle"]
-    cells = [("vertex", np.arange(n).reshape(-1, 1))]
-    ids = np.arange(n, dtype=np.int64)           # snapshots are stored in particle-id order
+    nb = ds.sizes.get("boundary_particle", 0)
+    cells = [("vertex", np.arange(n + nb).reshape(-1, 1))]
+    ids = np.arange(n + nb, dtype=np.int64)      # snapshots are stored in particle-id order
+    kind = np.zeros(n + nb, dtype=np.int32)
+    if nb:
+        kind[n:] = 1 + ds["boundary_body"].values
+
+    def frame(name, k):
+        a = ds[f"snapshot_{name}"].values[k]
+        if nb:
+            a = np.concatenate([a, ds[f"snapshot_boundary_{name}"].values[k]])
+        return a.astype(np.float64)
+
     for k, t in enumerate(ds["snapshot_time"].values):
-        pos = ds["snapshot_position"].values[k].astype(np.float64)
-        vel = ds["snapshot_velocity"].values[k].astype(np.float64)
+        pos, vel = frame("position", k), frame("velocity", k)
         if pos.shape[1] == 2:
-            pos = np.column_stack([pos[:, 0], np.zeros(n), pos[:, 1]])
-            vel = np.column_stack([vel[:, 0], np.zeros(n), vel[:, 1]])
+            pos = np.column_stack([pos[:, 0], np.zeros(n + nb), pos[:, 1]])
+            vel = np.column_stack([vel[:, 0], np.zeros(n + nb), vel[:, 1]])
         mesh = meshio.Mesh(pos, cells, point_data={
-            "velocity": vel, "pressure": ds["snapshot_pressure"].values[k].astype(np.float64),
-            "density": ds["snapshot_density"].values[k].astype(np.float64),
-            "id": ids, "type": np.zeros(n, dtype=np.int32)})
+            "velocity": vel, "pressure": frame("pressure", k),
+            "density": frame("density", k), "id": ids, "type": kind})
         path = folder / f"{ds.attrs['scene']}_{k:05d}.vtu"
         with atomic_output(path) as tmp:
             mesh.write(tmp, file_format="vtu")

@@ -69,11 +69,17 @@ def stop_times(times: np.ndarray, snaps: np.ndarray, *, tol: float = 1e-12) -> n
 
 
 def _snapshot(sim: Simulation) -> dict[str, np.ndarray]:
-    f = sim.fluid
+    """The fluid particles in id order and the wall and body particles in scene order
+    (their pressure and density are the wall state extrapolated from the fluid)."""
+    f, b = sim.fluid, sim.boundary
     return {"position": sim.by_id(f.pos).astype(np.float32),
             "velocity": sim.by_id(f.vel).astype(np.float32),
             "pressure": sim.by_id(f.p).astype(np.float32),
-            "density": sim.by_id(f.rho).astype(np.float32)}
+            "density": sim.by_id(f.rho).astype(np.float32),
+            "boundary_position": b.pos.astype(np.float32),
+            "boundary_velocity": b.vel.astype(np.float32),
+            "boundary_pressure": b.p.astype(np.float32),
+            "boundary_density": b.rho.astype(np.float32)}
 
 
 def run(config: RunConfig | str, *, progress: bool | None = None,

@@ -61,7 +61,12 @@ def test_cli_run_writes_dataset_and_vtk(tmp_path):
     import meshio
     frame = meshio.read(frames[-1])
     assert {"velocity", "pressure", "density", "id", "type"} <= set(frame.point_data)
-    np.testing.assert_array_equal(frame.point_data["id"], np.arange(200))
+    # the fluid, then the walls (type 1), with the walls' extrapolated state
+    nb = ds.sizes["boundary_particle"]
+    assert nb > 0 and len(frame.points) == 200 + nb
+    np.testing.assert_array_equal(frame.point_data["id"], np.arange(200 + nb))
+    np.testing.assert_array_equal(frame.point_data["type"], [0] * 200 + [1] * nb)
+    assert np.isfinite(frame.point_data["pressure"]).all()
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 

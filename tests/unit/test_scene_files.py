@@ -336,7 +336,8 @@ def test_a_fixed_non_convex_body_in_still_water_reads_hydrostatics(tmp_path):
 def test_the_stl_example_runs_through_the_cli_in_a_fresh_process(tmp_path):
     out = tmp_path / "vhull.nc"
     cmd = [sys.executable, "-m", "sphstudy.cli", "run", str(EXAMPLES / "vhull3d.yaml"),
-           "--set", "spacing=0.025", "--set", "end_time=0.002", "--quiet", "--out", str(out)]
+           "--set", "spacing=0.025", "--set", "end_time=0.002", "--quiet", "--out", str(out),
+           "--vtk", str(tmp_path / "vtk"), "--vtk-frames", "2"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     import xarray as xr
@@ -346,6 +347,15 @@ def test_the_stl_example_runs_through_the_cli_in_a_fresh_process(tmp_path):
         # the body moved down at 2 m/s
         z = ds.body_position.isel(body=0).sel(axis="z")
         assert float(z[-1] - z[0]) == pytest.approx(-2.0 * 0.002, rel=1e-6)
+        n_body = int((ds.boundary_body == 1).sum())
+    # ParaView frames hold the hull's particles (type 2), moved with it
+    import meshio
+    frames = sorted((tmp_path / "vtk").glob("*.vtu"))
+    first, last = (meshio.read(f) for f in (frames[0], frames[-1]))
+    hull = last.point_data["type"] == 2
+    assert hull.sum() == n_body > 0
+    shift = last.points[hull] - first.points[hull]
+    np.testing.assert_allclose(shift[:, 2], -2.0 * 0.001, rtol=1e-3)
 
 
 def test_a_scene_file_runs_in_a_study_config(tmp_path):
