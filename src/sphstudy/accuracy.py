@@ -299,3 +299,32 @@ def ideal_gauge_reading(scene: str, params: dict, *, x: float, hg: float) -> flo
     if scene != "wedge2d" or not (np.isfinite(x) and np.isfinite(hg)):
         return float("nan")
     return theory.wagner_gauge_peak(abs(x), hg, params["deadrise"], params["velocity"])
+
+
+def force_reference(scene: str, params: dict, t) -> dict | None:
+    """What the vertical force on a study scene's body should be at times ``t`` (s), where a
+    theory gives it; None elsewhere.
+
+    wedge2d: Wagner's force on the whole wedge (N/m), and at 10° deadrise the modified
+    Logvinovich model's (:data:`~sphstudy.theory.MLM_FORCE_RATIO_10DEG` of it); ``factor``
+    turns the simulated body's force into the whole wedge's (2 for the half model)."""
+    if scene != "wedge2d":
+        return None
+    wagner = theory.wagner_force(t, params["deadrise"], params["velocity"])
+    mlm = (theory.MLM_FORCE_RATIO_10DEG * wagner if params["deadrise"] == 10.0 else None)
+    return {"wagner": wagner, "mlm": mlm, "factor": 2.0 if params["symmetric"] else 1.0}
+
+
+def pressure_reference(scene: str, params: dict, *, x: float, t) -> dict | None:
+    """Wagner's pressure history at horizontal ``x`` (m) from the keel of a wedge2d study and
+    its arrival time, where the wetted half-width c(t) reaches x; None for other scenes.
+
+    The outer solution is singular at the contact point, so it is capped at the jet-root
+    peak ½ ρ ċ² (:func:`~sphstudy.theory.wagner_peak_pressure`), the height of the composite
+    solution's peak."""
+    if scene != "wedge2d" or not np.isfinite(x):
+        return None
+    beta, v = params["deadrise"], params["velocity"]
+    outer = theory.wagner_outer_pressure(x, t, beta, v)
+    return {"pressure": np.minimum(outer, theory.wagner_peak_pressure(beta, v)),
+            "arrival": float(theory.wagner_contact_time(abs(x), beta, v))}

@@ -77,17 +77,21 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
 
 
 def plot_histories(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str,
-                   out: str | Path) -> Path:
+                   out: str | Path, reference: dict | None = None) -> Path:
     """The paper's figures 4/5 at one gauge, finest resolution: corrections (Π fixed, raw),
-    Π (first correction, raw) and raw vs ``filter_name`` (first correction, Π fixed)."""
+    Π (first correction, raw) and raw vs ``filter_name`` (first correction, Π fixed).
+
+    ``reference`` (:func:`sphstudy.accuracy.pressure_reference`): a theory's pressure
+    history on ``ds.time`` (Pa) and its arrival time (s), drawn in every panel."""
     res = _finest(ds)
     g = ds["p_gauge"].sel(resolution=res, gauge=gauge)
     t = ds.time.values * MS
     corr0 = str(ds.correction.values[0])
-    fig, axes = plt.subplots(1, 3, figsize=(16, 4), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(16, 5), sharey=True)
+    colours = _correction_colours(ds.correction.values)
     for corr in ds.correction.values:
         axes[0].plot(t, g.sel(correction=corr, ratio=ratio, filter="raw") * KPA, lw=0.8,
-                     label=str(corr))
+                     color=colours[str(corr)], label=str(corr))
     axes[0].set_title(f"corrections, Π = {ratio:g}, raw")
     for r in ds.ratio.values:
         axes[1].plot(t, g.sel(correction=corr0, ratio=r, filter="raw") * KPA, lw=0.8,
@@ -98,11 +102,70 @@ def plot_histories(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str
                      label=flt)
     axes[2].set_title(f"filtering, {corr0}, Π = {ratio:g}")
     for ax in axes:
+        if reference is not None:
+            ax.plot(t, reference["pressure"] * KPA, color="k", lw=1.2, ls="--",
+                    label="Wagner (outer solution, capped at ½ρċ²)")
+            ax.axvline(reference["arrival"] * MS, color="k", lw=0.8, ls=":",
+                       label="Wagner arrival")
         ax.set(xlabel="time (ms)")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
         ax.grid(True, alpha=0.3)
-    axes[0].set_ylabel(f"pressure at {gauge} (kPa), resolution {res:g}")
+    res_name = get_scene(ds.attrs["scene"]).RESOLUTION
+    axes[0].set_ylabel(f"pressure at {gauge} (kPa), {res_name} = {res:g}"
+                       f"{_unit_suffix(ds)}")
+    fig.tight_layout()
     return _save(fig, out)
+
+
+def plot_body_force(ds: xr.Dataset, *, out: str | Path, reference: dict | None = None) -> Path:
+    """Vertical water force on the body over time (raw) for every run of a study (colour =
+    correction, line style = resolution) against ``reference``
+    (:func:`sphstudy.accuracy.force_reference`: Wagner's force and the modified Logvinovich
+    model's, with the factor from the simulated body to the whole one)."""
+    t = ds.time.values * MS
+    scene = get_scene(ds.attrs["scene"])
+    factor = reference["factor"] if reference else 1.0
+    colours = _correction_colours(ds.correction.values)
+    styles = _resolution_styles(ds.resolution.values, scene)
+    fz = ds["body_force"].isel(body=0).sel(axis=str(ds.axis.values[-1]))
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    if reference is not None:
+        ax.plot(t, reference["wagner"] * KPA, color="k", lw=1.4, label="Wagner")
+        if reference.get("mlm") is not None:
+            ax.fill_between(t, reference["mlm"] * KPA, reference["wagner"] * KPA, color="0.85",
+                            label="modified Logvinovich – Wagner", zorder=0)
+    unit = _unit_suffix(ds)
+    for res in ds.resolution.values:
+        for corr in ds.correction.values:
+            y = fz.sel(resolution=res, correction=corr).values * factor
+            ax.plot(t, y * KPA, lw=0.9, color=colours[str(corr)], ls=styles[float(res)],
+                    label=f"{corr}, {scene.RESOLUTION} = {res:g}{unit}")
+    per = "kN/m" if ds.attrs.get("dimension", 2) == 2 else "kN"
+    ax.set(xlabel="time (ms)", ylabel=f"vertical force on the whole body ({per})",
+           title=f"{ds.attrs['scene']}: slamming force"
+           + ("" if factor == 1.0 else f" (half model × {factor:g})"))
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def _correction_colours(corrections) -> dict[str, str]:
+    """One colour per correction, the same in every plot."""
+    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {str(c): cycle[k % len(cycle)] for k, c in enumerate(corrections)}
+
+
+def _resolution_styles(resolutions, scene) -> dict[float, str]:
+    """Line style per resolution: solid for the finest, then dashed, dotted, dash-dotted."""
+    finest_first = sorted({float(r) for r in resolutions}, reverse=scene.FINER > 0)
+    styles = ["-", "--", ":", "-."]
+    return {r: styles[k % len(styles)] for k, r in enumerate(finest_first)}
+
+
+def _unit_suffix(ds: xr.Dataset) -> str:
+    unit = ds["resolution"].attrs.get("units", "1")
+    return "" if unit == "1" else f" {unit}"
 
 
 def plot_gauge_vs_contact(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str,
@@ -125,20 +188,50 @@ def plot_gauge_vs_contact(ds: xr.Dataset, *, gauge: str, ratio: float, filter_na
 
 
 def plot_pressure_fields(run_files: list[str | Path], *, time: float, out: str | Path) -> Path:
-    """Fluid pressure at the snapshot nearest ``time`` (s), one panel per run (paper fig. 2)."""
-    fig, axes = plt.subplots(len(run_files), 1, figsize=(9, 2.6 * len(run_files)),
-                             squeeze=False)
-    for ax, path in zip(axes[:, 0], run_files):
+    """Fluid pressure at the snapshot nearest ``time`` (s), one panel per run (paper fig. 2),
+    on one colour scale (0 to the largest of the runs' 99.5th percentiles), with the walls
+    (light grey) and bodies (dark grey) drawn and the view on the water."""
+    frames = []
+    for path in run_files:
         with xr.open_dataset(path) as ds:
             k = int(np.argmin(np.abs(ds.snapshot_time.values - time)))
-            pos = ds.snapshot_position.values[k]
-            p = ds.snapshot_pressure.values[k] * KPA
-            ts = float(ds.snapshot_time.values[k])
-            corr = ds.attrs["correction"]
-        sc = ax.scatter(pos[:, 0], pos[:, -1], c=p, s=1.0, cmap="viridis",
-                        vmin=0.0, vmax=max(np.percentile(p, 99.5), 1e-3), linewidths=0)
-        ax.set(aspect="equal", title=f"{corr}, t = {ts * MS:.1f} ms", ylabel="z (m)")
-        fig.colorbar(sc, ax=ax, label="p (kPa)", shrink=0.8)
+            frame = {"pos": ds.snapshot_position.values[k],
+                     "p": ds.snapshot_pressure.values[k] * KPA,
+                     "t": float(ds.snapshot_time.values[k]), "corr": ds.attrs["correction"],
+                     "dx": float(ds.attrs["spacing"])}
+            if "snapshot_boundary_position" in ds:
+                frame["bpos"] = ds.snapshot_boundary_position.values[k]
+                frame["bkind"] = ds.boundary_body.values
+            frames.append(frame)
+    vmax = max(max(float(np.nanpercentile(f["p"], 99.5)), 1e-3) for f in frames)
+    fig, axes = plt.subplots(len(frames), 1, figsize=(10, 3.2 * len(frames)), squeeze=False,
+                             sharex=True, sharey=True)
+    for ax, f in zip(axes[:, 0], frames):
+        pos = f["pos"]
+        ok = np.isfinite(pos[:, 0])
+        lo, hi = pos[ok].min(axis=0), pos[ok].max(axis=0)
+        pad = 0.03 * (hi - lo).max()
+        view = [lo[0] - pad, hi[0] + pad, lo[-1] - pad, hi[-1] + pad]
+        if "bpos" in f:
+            walls, body = f["bkind"] == 0, f["bkind"] > 0
+            ax.scatter(f["bpos"][walls, 0], f["bpos"][walls, -1], s=0.6, color="0.75",
+                       linewidths=0)
+            ax.scatter(f["bpos"][body, 0], f["bpos"][body, -1], s=2.0, color="0.2",
+                       linewidths=0)
+            if body.any():
+                # the water round the body, where the impact is
+                b_lo, b_hi = f["bpos"][body].min(axis=0), f["bpos"][body].max(axis=0)
+                w = (b_hi - b_lo)[:-1].max() if pos.shape[1] == 2 else (b_hi - b_lo)[0]
+                view = [max(view[0], b_lo[0] - 0.25 * w), min(view[1], b_hi[0] + 0.5 * w),
+                        max(view[2], b_lo[-1] - 0.5 * w), b_hi[-1] + 0.1 * w]
+        ax.set(xlim=view[:2], ylim=view[2:])
+        # markers a particle spacing across on the axes (about 7.5 in of the figure's 10)
+        size = (0.9 * f["dx"] * 7.5 * 72 / (view[1] - view[0])) ** 2
+        sc = ax.scatter(pos[ok, 0], pos[ok, -1], c=f["p"][ok], s=size, cmap="viridis",
+                        vmin=0.0, vmax=vmax, linewidths=0, zorder=0)
+        ax.set(aspect="equal", title=f"{f['corr']}, t = {f['t'] * MS:.1f} ms", ylabel="z (m)")
+    fig.colorbar(sc, ax=axes[:, 0].tolist(), label="p (kPa), one scale for all panels",
+                 shrink=0.8)
     axes[-1, 0].set_xlabel("x (m)")
     return _save(fig, out)
 

@@ -168,3 +168,27 @@ def test_dam_break_time_shift_recovers_a_delayed_front():
     assert accuracy.dam_break_time_shift(ds) == pytest.approx(0.2, abs=0.01)
     with pytest.raises(ValueError, match="end_time"):
         accuracy.dam_break_time_shift(ds, window=(1.0, 3.0))
+
+
+def test_the_wedge_references_of_the_study_plots():
+    # Wagner's force is linear in t, the MLM band's lower edge 0.84 of it at 10°, and the
+    # half model's force is doubled; Wagner's pressure at x is 0 before c(t) reaches x, its
+    # peak capped at the jet-root value ½ ρ ċ², and decays towards the keel value ρ V ċ
+    from sphstudy import theory
+    from sphstudy.accuracy import force_reference, pressure_reference
+    params = {"deadrise": 10.0, "velocity": 3.0, "symmetric": True}
+    t = np.linspace(0.0, 0.02, 201)
+    f = force_reference("wedge2d", params, t)
+    np.testing.assert_allclose(f["wagner"], theory.wagner_force(t, 10.0, 3.0))
+    np.testing.assert_allclose(f["mlm"], theory.MLM_FORCE_RATIO_10DEG * f["wagner"])
+    assert f["factor"] == 2.0
+    assert force_reference("wedge2d", {**params, "deadrise": 20.0}, t)["mlm"] is None
+    assert force_reference("flat_plate2d", params, t) is None
+    x = 0.15 * np.cos(np.radians(10.0))
+    p = pressure_reference("wedge2d", params, x=x, t=t)
+    arrival = float(theory.wagner_contact_time(x, 10.0, 3.0))
+    assert p["arrival"] == pytest.approx(arrival)
+    assert np.all(p["pressure"][t < arrival] == 0.0)
+    assert p["pressure"].max() == pytest.approx(theory.wagner_peak_pressure(10.0, 3.0))
+    c_dot = float(theory.wagner_half_width(1.0, 10.0, 3.0))
+    assert p["pressure"][-1] < 1.5 * 1000.0 * 3.0 * c_dot

@@ -168,7 +168,8 @@ def test_quick_study_dataset_has_the_documented_structure(quick_study):
     one = gauges[(gauges.gauge == "P2") & (gauges.correction == "none")
                  & (gauges.resolution == 0.02) & (gauges["filter"] == "raw")]
     assert one.sort_values("ratio").ideal_gauge_Pa.is_monotonic_decreasing
-    for png in ("peaks_vs_ratio_P1", "histories_P1", "gauge_vs_contact_P1", "pressure_fields"):
+    for png in ("peaks_vs_ratio_P1", "histories_P1", "gauge_vs_contact_P1", "pressure_fields",
+                "body_force"):
         assert (out / "wedge2d" / "plots" / f"{png}.png").stat().st_size > 10_000
     assert (out / "benchmarks.csv").read_text().count("\n") == 1 + 2 * 2 + 2
     # every solver job's log follows its run: the start line, progress lines, the end

@@ -43,7 +43,8 @@ def study_outputs():
     out = [f"{OUT}/benchmarks.csv"]
     for scene in SCENES:
         out += [f"{OUT}/{scene}/study.nc", f"{OUT}/{scene}/peaks.csv",
-                f"{OUT}/{scene}/plots/pressure_fields.png"]
+                f"{OUT}/{scene}/plots/pressure_fields.png",
+                f"{OUT}/{scene}/plots/body_force.png"]
         for g in report_gauges(scene):
             out += [f"{OUT}/{scene}/plots/peaks_vs_ratio_{g}.png",
                     f"{OUT}/{scene}/plots/histories_{g}.png",

@@ -55,3 +55,18 @@ rule plot_fields:
         "../envs/sphstudy.yaml"
     script:
         "../scripts/plot_fields.py"
+
+
+rule plot_force:
+    input:
+        f"{OUT}/{{scene}}/study.nc",
+    output:
+        report(f"{OUT}/{{scene}}/plots/body_force.png",
+               caption="../report/body_force.rst", category="{scene}",
+               subcategory="slamming force"),
+    log:
+        f"{OUT}/logs/report/{{scene}}_force.log",
+    conda:
+        "../envs/sphstudy.yaml"
+    script:
+        "../scripts/plot_force.py"
