@@ -312,11 +312,18 @@ def plot_stability_map(table: pd.DataFrame, out: str | Path) -> Path:
             ax.minorticks_off()
             ax.set_yticks(range(len(values)), [f"{v:g}" for v in values])
             ax.set_ylim(-0.6, len(values) - 0.4)
-            ax.set_title(f"{corr}: {label}", fontsize=8)
+            ax.set_title(corr, fontsize=8)
+            ax.set_ylabel(label, fontsize=7)
             ax.grid(True, alpha=0.3)
-        row[0].set_ylabel("value")
     for ax in axes[-1]:
         ax.set_xlabel("CFL number", fontsize=8)
+    from matplotlib.lines import Line2D
+    keys = [Line2D([], [], ls="", marker="o", color="tab:green", label="stable to the end"),
+            Line2D([], [], ls="", marker="x", color="tab:red",
+                   label="stopped by the engine, labelled by its criterion:")]
+    keys += [Line2D([], [], ls="", label=f"{short}: {long}")
+             for long, short in _CRITERION_LABEL.items()]
+    fig.legend(handles=keys, loc="outside right center", fontsize=7, handlelength=1.0)
     return _save(fig, out)
 
 
