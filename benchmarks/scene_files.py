@@ -70,8 +70,6 @@ def wedge(spacing: float = 0.006) -> dict:
 def cylinder(rates=(20000.0, 20003.0, 20007.0)) -> dict:
     """The cylinder example's slamming coefficient over the early entry, three runs perturbed
     by fractions of a time step (their sample rates)."""
-    import xarray as xr
-
     path = ROOT / "examples/cylinder.yaml"
     scene = sphstudy.load_scene_file(path)
     p = scene.content
@@ -94,8 +92,6 @@ def cylinder(rates=(20000.0, 20003.0, 20007.0)) -> dict:
                      "cs_at": np.interp(marks, s_over_r, cs).tolist(),
                      "cs_early_min": float(cs[(s_over_r >= 0.02) & (s_over_r <= 0.1)].min()),
                      "cs_early_max": float(cs[(s_over_r >= 0.02) & (s_over_r <= 0.1)].max())})
-        xr.Dataset({"cs": ("s_over_r", cs)}, coords={"s_over_r": s_over_r}).to_netcdf(
-            ROOT / "benchmarks" / "results" / f"cylinder_cs_{int(rate)}.nc")
     cs_at = np.array([r["cs_at"] for r in runs])
     return {"radius_m": radius, "velocity_m_s": speed, "spacing_m": p.spacing,
             "s_over_r": marks.tolist(), "cs_mean": cs_at.mean(0).tolist(),
