@@ -81,6 +81,14 @@ class _Reader:
             raise self.fail(key, raw, "lists a name twice")
         return tuple(raw)
 
+    def file(self, raw: Any, key: str, base: Path) -> Path:
+        """An existing file named by ``raw``, relative to ``base`` unless absolute."""
+        path = Path(self.text(raw, key))
+        path = path if path.is_absolute() else base / path
+        if not path.is_file():
+            raise self.fail(key, raw, f"no such file ({path})")
+        return path
+
     def text(self, raw: Any, key: str) -> str:
         if not isinstance(raw, str) or not raw.strip():
             raise self.fail(key, raw, "must be a non-empty string")
@@ -138,10 +146,7 @@ def _motion_table(r: _Reader, raw: Any, dim: int, position: np.ndarray | None, a
     import pandas as pd
 
     key = "body.motion.table"
-    path = Path(r.text(raw, key))
-    path = path if path.is_absolute() else base / path
-    if not path.is_file():
-        raise r.fail(key, raw, f"no such file ({path})")
+    path = r.file(raw, key, base)
     try:
         table = pd.read_csv(path, skipinitialspace=True)
     except (ValueError, pd.errors.ParserError) as exc:
@@ -228,10 +233,7 @@ def _read_mesh(r: _Reader, raw: Any, base: Path) -> tuple[np.ndarray, np.ndarray
     import trimesh
 
     key = "body.shape.mesh"
-    path = Path(r.text(raw, key))
-    path = path if path.is_absolute() else base / path
-    if not path.is_file():
-        raise r.fail(key, raw, f"no such file ({path})")
+    path = r.file(raw, key, base)
     try:
         mesh = trimesh.load_mesh(path, process=True)
     except Exception as exc:     # trimesh raises many kinds for unreadable files
