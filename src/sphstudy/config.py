@@ -152,6 +152,12 @@ def make_run_config(scene: str | Scene, overrides: dict[str, Any] | None = None)
         parsed = parse_value(value, target.default, key, target.metadata,
                              integer=str(target.type).split("|")[0].strip() == "int")
         (scene_kw if key in scene_fields else solver_kw)[key] = parsed
+    for key in sc.SOLVER_DEFAULTS:           # a scene file's `solver:` block lands here
+        if key not in solver_fields:
+            close = difflib.get_close_matches(key, list(solver_fields), n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ""
+            raise ConfigError(f"scene '{sc.name}': unknown field 'solver.{key}' among its "
+                              f"recommended solver settings{hint}")
     solver_kw = {**sc.SOLVER_DEFAULTS, **solver_kw}
     params = validate(sc.Params(**scene_kw))
     solver = validate(SolverConfig(**solver_kw))

@@ -8,6 +8,7 @@ x_w − Δx/2 (the arrangement assumed by the Adami et al. 2012 wall boundary).
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 
 def lattice_count(length, spacing: float) -> np.ndarray:
@@ -238,7 +239,6 @@ def polygon_body_layers(vertices, spacing: float, layers: int) -> np.ndarray:
         ring = np.vstack(ring)
         # where the body is just 2d thick, the layers of opposite faces coincide: keep one
         # particle of each pair closer than half a spacing
-        from scipy.spatial import cKDTree
         drop = {j for _, j in cKDTree(ring).query_pairs(0.5 * spacing)}
         pts.append(np.delete(ring, sorted(drop), axis=0))
     if not pts:

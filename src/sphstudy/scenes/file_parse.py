@@ -6,7 +6,6 @@ documented in ``docs/scene_files.md``."""
 
 from __future__ import annotations
 
-import dataclasses
 import difflib
 import math
 from pathlib import Path
@@ -327,19 +326,13 @@ def parse_scene_file(data: Any, *, source: str = "scene file", base: Path = Path
     solver = d.get("solver") or {}
     if not isinstance(solver, dict):
         raise r.fail("solver", solver, "must be a mapping of solver settings")
-    from ..config import SolverConfig          # the solver fields, checked when a run is made
-    known = {f.name for f in dataclasses.fields(SolverConfig)}
-    for k in solver:
-        if k not in known:
-            close = difflib.get_close_matches(str(k), sorted(known), n=1)
-            hint = f"; did you mean '{close[0]}'?" if close else ""
-            raise ConfigError(f"{source}: unknown field 'solver.{k}' (a solver setting, see "
-                              f"'sphstudy scenes --describe'){hint}")
+    # its keys are solver settings, checked with the scene's recommended settings when a
+    # run is configured (sphstudy.config.make_run_config)
     if "name" in d:
         r.text(d["name"], "name")
     description = r.text(d["description"], "description") if "description" in d else ""
-    return SceneFile(source=source, description=description, dimension=dim, spacing=spacing, water_lo=frozen_array(lo),
-                     water_hi=frozen_array(hi), walls=walls, symmetry=symmetry,
+    return SceneFile(source=source, description=description, dimension=dim, spacing=spacing,
+                     water_lo=frozen_array(lo), water_hi=frozen_array(hi), walls=walls, symmetry=symmetry,
                      wall_height=wall_height, body=body, gauges=tuple(gauges),
                      panels=tuple(panels), u_max=u_max, end_time=end_time,
                      sample_rate=sample_rate, ratios=ratios, solver=dict(solver))
