@@ -129,10 +129,17 @@ def segment_distance(points, a, b) -> np.ndarray:
 def polygon_distance(points, vertices) -> np.ndarray:
     """Distance (m) of each of ``points`` (n, 2) to the boundary of a closed polygon."""
     v = np.asarray(vertices, dtype=float)
-    pts = np.asarray(points, dtype=float)
-    out = np.full(len(pts), np.inf)
-    for i in range(len(v)):
-        out = np.minimum(out, segment_distance(pts, v[i], v[(i + 1) % len(v)]))
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    a = v
+    ab = np.roll(v, -1, axis=0) - v
+    inv = 1.0 / np.einsum("ij,ij->i", ab, ab)
+    out = np.empty(len(pts))
+    chunk = max(1, 2_000_000 // len(v))              # points × edges per block
+    for k in range(0, len(pts), chunk):
+        p = pts[k:k + chunk, None, :] - a[None]                           # (n, m, 2)
+        s = np.clip(np.einsum("nmj,mj->nm", p, ab) * inv, 0.0, 1.0)
+        d = p - s[..., None] * ab[None]
+        out[k:k + chunk] = np.sqrt(np.einsum("nmj,nmj->nm", d, d).min(axis=1))
     return out
 
 
@@ -198,17 +205,20 @@ def polygon_body_layers(vertices, spacing: float, layers: int) -> np.ndarray:
     is less than 2d thick (a wedge's chine under a low top), its layer ends where the two
     faces' moved edges meet, so no particle lies closer than its depth to any face.
     """
+    from matplotlib.path import Path
+
     v = np.asarray(vertices, dtype=float)
     if polygon_area(v) < 0.0:
         v = v[::-1]
     n = len(v)
+    outline = Path(v)
     pts = []
     for k in range(layers):
         d = (k + 0.5) * spacing
         tol = 1e-9 * spacing
 
         def ok(p, d=d, tol=tol):
-            return (polygon_distance(p, v) >= d - tol) & polygon_contains(p, v)
+            return (polygon_distance(p, v) >= d - tol) & outline.contains_points(p)
 
         ring = []
         for i in range(n):
@@ -325,3 +335,33 @@ def mesh_body_particles(vertices, faces, spacing: float, layers: int) -> np.ndar
     keep = inside & (depth - 0.5 < layers)
     idx = np.argwhere(keep)
     return np.column_stack([axes[d][idx[:, d]] for d in range(3)])
+
+
+def mesh_near(vertices, faces, points, reach: float) -> np.ndarray:
+    """Whether each of ``points`` (n, 3) lies inside the closed mesh or closer than ``reach``
+    (m) to its surface.
+
+    Inside: the parity of the surface crossings of a ray from the point along +z (nudged
+    off the lattice; one ray per point, trimesh).  Near: only points whose nearest vertex of
+    the mesh subdivided to edges ≤ ``reach`` lies within 2 ``reach`` can be near the surface
+    (the subdivided mesh's vertices are at most ``reach`` from any surface point), so the
+    exact closest-point query (trimesh) runs on that band alone.
+    """
+    import trimesh
+
+    mesh = _trimesh(vertices, faces)
+    pts = np.asarray(points, dtype=float)
+    out = np.zeros(len(pts), dtype=bool)
+    if not len(pts):
+        return out
+    nudge = reach * np.array([1.234567e-6, 2.345678e-6, 0.0])
+    direction = np.tile([0.0, 0.0, 1.0], (len(pts), 1))
+    _, ray, _ = mesh.ray.intersects_location(pts + nudge, direction, multiple_hits=True)
+    out |= np.bincount(ray, minlength=len(pts)) % 2 == 1
+    fine_v, _ = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=reach)
+    near_vertex = cKDTree(fine_v).query(pts, distance_upper_bound=2.0 * reach)[0] < np.inf
+    band = np.flatnonzero(near_vertex & ~out)
+    if band.size:
+        _, dist, _ = trimesh.proximity.closest_point(mesh, pts[band])
+        out[band] = dist < reach
+    return out

@@ -432,3 +432,17 @@ def test_a_body_follows_its_motion_table(tmp_path):
                                atol=1e-12)
     np.testing.assert_allclose(ds.body_angle.isel(body=0),
                                np.radians(np.interp(t, [0, 0.05, 0.1], [0, 5, 5])), atol=1e-12)
+
+
+def test_water_near_a_mesh_is_found_as_by_exact_queries():
+    # the fast test (ray parity, a subdivided-mesh prefilter) against trimesh's exact
+    # contains and closest-point queries on lattices round two meshes: the same points
+    import trimesh
+    from sphstudy.geometry import mesh_near
+    for mesh in (vhull_quarter(), trimesh.creation.icosphere(subdivisions=3, radius=0.1)):
+        lo, hi = mesh.bounds
+        grid = np.mgrid[lo[0] - 0.02:hi[0] + 0.02:0.01, lo[1] - 0.02:hi[1] + 0.02:0.01,
+                        lo[2] - 0.02:hi[2] + 0.02:0.01].reshape(3, -1).T + 0.003
+        _, dist, _ = trimesh.proximity.closest_point(mesh, grid)
+        exact = mesh.contains(grid) | (dist < 0.005)
+        np.testing.assert_array_equal(mesh_near(mesh.vertices, mesh.faces, grid, 0.005), exact)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..geometry import polygon_contains, polygon_distance
+from ..geometry import mesh_near, polygon_contains, polygon_distance
 from .base import Motion
 
 #: the top-level keys of a scene file: required, optional
@@ -69,6 +69,14 @@ class BodyFile:
         mesh = trimesh.Trimesh(self.vertices, self.faces, process=False)
         _, dist, _ = trimesh.proximity.closest_point(mesh, local)
         return dist
+
+    def near(self, local: np.ndarray, reach: float) -> np.ndarray:
+        """Whether body-frame points lie inside the body or closer than ``reach`` (m) to its
+        surface (for many points: the water that gives way to the body)."""
+        if self.polygon is not None:
+            return polygon_contains(local, self.polygon) | (
+                polygon_distance(local, self.polygon) < reach)
+        return mesh_near(self.vertices, self.faces, local, reach)
 
     def inside(self, local: np.ndarray) -> np.ndarray:
         """Whether body-frame points lie inside the body."""

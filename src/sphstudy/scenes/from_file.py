@@ -181,7 +181,7 @@ class FileScene(Scene):
             world = body.world(np.asarray(body.outline))
             box = np.all((fluid > world.min(0) - dx) & (fluid < world.max(0) + dx), axis=1)
             lf = body.local(fluid[box])
-            near = body.inside(lf) | (body.surface_distance(lf) < 0.5 * dx * (1 - 1e-9))
+            near = body.near(lf, 0.5 * dx * (1 - 1e-9))
             fluid = np.delete(fluid, np.flatnonzero(box)[near], axis=0)
             bodies = (BodySpec(name=body.name, local=frozen_array(local),
                                position=frozen_array(body.position), angle=body.angle,
