@@ -60,7 +60,8 @@ def _cmd_run(args) -> int:
     if args.checkpoint:
         Path(args.checkpoint).unlink(missing_ok=True)     # the run is complete
     print(f"wrote {args.out}: {ds.attrs['n_fluid']} fluid particles, {ds.attrs['steps']} steps, "
-          f"{ds.attrs['wall_time_s']:.1f} s wall")
+          f"{ds.attrs['wall_time_s']:.1f} s wall, {ds.attrs['loop_time_s']:.1f} s of it in the "
+          f"time loop")
     return 0
 
 

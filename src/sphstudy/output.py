@@ -185,7 +185,8 @@ def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads
         "gravity_units": "m/s^2", "gravity_direction": "-z",
         "correction": config.solver.correction,
         "n_fluid": scene.n_fluid,
-        "n_wall": scene.n_wall, "steps": sim.steps, "wall_time_s": wall, "threads": threads,
+        "n_wall": scene.n_wall, "steps": sim.steps, "wall_time_s": wall,
+        "loop_time_s": sim.loop_time, "threads": threads,
         "sphstudy_version": __version__, "config": config.to_json()})
     return ds
 

@@ -158,6 +158,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
         restore_simulation(sim, header, arrays)
         log = _RunLog.from_arrays(recorded)
         first, wall_before = int(header["meta"]["next_target"]), float(header["meta"]["wall_s"])
+        sim.loop_time = float(header["meta"].get("loop_s", 0.0))
     last_ckpt_wall, last_ckpt_t = _time.perf_counter(), sim.t
     _log.info("%s: %d fluid and %d boundary particles, h = %.4g m, %d threads, to t = %.4g s "
               "with %d samples at %.6g Hz%s", scene.name, scene.n_fluid, scene.n_boundary,
@@ -197,7 +198,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
             if checkpoint is not None and due and k + 1 < targets.size:
                 save_checkpoint(checkpoint, sim, config_json=config.to_json(),
                                 recorded=log.to_arrays(),
-                                meta={"next_target": k + 1,
+                                meta={"next_target": k + 1, "loop_s": sim.loop_time,
                                       "wall_s": wall_before + now - wall0})
                 last_ckpt_wall, last_ckpt_t = _time.perf_counter(), sim.t
     wall = wall_before + _time.perf_counter() - wall0

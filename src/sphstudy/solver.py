@@ -4,6 +4,7 @@ drives the compiled time loop between sample times."""
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numba
@@ -144,6 +145,7 @@ class Simulation:
         self.t = 0.0
         self.steps = 0
         self.dt = 0.0
+        self.loop_time = 0.0          # wall seconds spent inside the numba time loop
 
     def _initial_state(self) -> None:
         sc, prm, f, b = self.scene, self.prm, self.fluid, self.boundary
@@ -234,9 +236,11 @@ class Simulation:
         SimulationDiverged
             when a stability criterion fails; the state is left at the failing step.
         """
+        start = time.perf_counter()
         t, steps, status, dt = advance(self.fluid, self.boundary, self.bodies, self.grid,
                                        self.prm, self.scratch, self.t, float(t_end),
                                        int(max_steps), self.steps)
+        self.loop_time += time.perf_counter() - start
         self.t, self.steps = t, self.steps + steps
         if dt > 0.0:
             self.dt = dt

@@ -352,7 +352,8 @@ def benchmark_table(records: list[str | Path], runs: list[str | Path], *,
     """CSV of every solver run: wall time (Snakemake benchmark), steps, particles, throughput.
 
     ``particle_steps_per_s`` counts fluid particle-steps per second of the
-    solver's own wall time (compile and I/O excluded); ``job_s`` is the whole
+    solver's own wall time (compile and I/O excluded), ``loop_s`` the part of it inside the
+    numba time loop; ``job_s`` is the whole
     job as Snakemake measured it.
     """
     rows = []
@@ -364,6 +365,7 @@ def benchmark_table(records: list[str | Path], runs: list[str | Path], *,
                          "correction": a["correction"], "spacing_m": a["spacing"],
                          "n_fluid": a["n_fluid"], "n_wall": a["n_wall"], "steps": a["steps"],
                          "threads": a["threads"], "solver_s": a["wall_time_s"],
+                         "loop_s": a.get("loop_time_s", float("nan")),
                          "job_s": float(bench["s"].iloc[0]),
                          "max_rss_MB": float(bench["max_rss"].iloc[0]),
                          "particle_steps_per_s": a["n_fluid"] * a["steps"] / a["wall_time_s"]})

@@ -102,7 +102,7 @@ def _same_run_files(a: Path, b: Path) -> None:
         assert set(x.data_vars) == set(y.data_vars)
         for v in x.data_vars:
             np.testing.assert_array_equal(x[v].values, y[v].values, err_msg=v)
-        ignore = {"wall_time_s"}
+        ignore = {"wall_time_s", "loop_time_s"}
         assert {k: v for k, v in x.attrs.items() if k not in ignore} == \
                {k: v for k, v in y.attrs.items() if k not in ignore}
 

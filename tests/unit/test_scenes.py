@@ -58,8 +58,10 @@ def test_wedge_run_writes_the_gauge_contract():
     assert np.all(np.isnan(ds.p_gauge.sel(gauge="P3", ratio=1.0).values))
     assert np.all(ds.kernel_sum.sel(gauge="P3", ratio=1.0).values == 0.0)
     for key in ("scene", "dimension", "spacing", "h", "c0", "rho0", "correction", "n_fluid",
-                "steps", "wall_time_s", "sphstudy_version", "config"):
+                "steps", "wall_time_s", "loop_time_s", "sphstudy_version", "config"):
         assert key in ds.attrs
+    # the numba time loop is part of the run's wall time
+    assert 0.0 < ds.attrs["loop_time_s"] <= ds.attrs["wall_time_s"]
 
 
 def test_flat_plate_geometry_motion_and_panels():
