@@ -43,9 +43,8 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
     rows = peaks[(peaks.method == "gauge") & (peaks.gauge == gauge)]
     filters = list(dict.fromkeys(rows["filter"]))
     ratios = sorted(rows.ratio.dropna().unique())
-    resolutions = sorted(rows.resolution.unique(), reverse=finer > 0)
-    corrections = list(dict.fromkeys(rows.correction))
-    colours = {c: f"C{k}" for k, c in enumerate(corrections)}
+    resolutions = _finest_first(rows.resolution.unique(), finer)
+    colours = _correction_colours(dict.fromkeys(rows.correction))
     unit = "" if unit in ("", "1") else f" {unit}"          # b/s is a pure number
     fig, axes = plt.subplots(1, len(filters), figsize=(4.6 * len(filters) + 2.2, 4.2),
                              squeeze=False, sharey=True)
@@ -53,7 +52,7 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
         sub = rows[rows["filter"] == flt]
         for (res, corr), grp in sub.groupby(["resolution", "correction"]):
             grp = grp.sort_values("ratio")
-            ls, mk = _RES_STYLES[resolutions.index(res) % len(_RES_STYLES)]
+            ls, mk = _RES_STYLES[resolutions.index(float(res)) % len(_RES_STYLES)]
             ax.plot(grp.ratio, grp.peak_pressure_Pa * KPA, ls=ls, marker=mk, ms=4,
                     color=colours[corr], label=f"{corr}, {resolution} = {res:g}{unit}")
         if "ideal_gauge_Pa" in sub and sub.ideal_gauge_Pa.notna().any():
@@ -151,16 +150,19 @@ def plot_body_force(ds: xr.Dataset, *, out: str | Path, reference: dict | None =
 
 
 def _correction_colours(corrections) -> dict[str, str]:
-    """One colour per correction, the same in every plot."""
-    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    return {str(c): cycle[k % len(cycle)] for k, c in enumerate(corrections)}
+    """One colour per correction (matplotlib's cycle in the study's order), in every plot."""
+    return {str(c): f"C{k}" for k, c in enumerate(corrections)}
+
+
+def _finest_first(resolutions, finer: int) -> list[float]:
+    """The resolution values, finest first (``finer`` −1: smaller values are finer)."""
+    return sorted({float(r) for r in resolutions}, reverse=finer > 0)
 
 
 def _resolution_styles(resolutions, scene) -> dict[float, str]:
-    """Line style per resolution: solid for the finest, then dashed, dotted, dash-dotted."""
-    finest_first = sorted({float(r) for r in resolutions}, reverse=scene.FINER > 0)
-    styles = ["-", "--", ":", "-."]
-    return {r: styles[k % len(styles)] for k, r in enumerate(finest_first)}
+    """Line style per resolution, finest first, as in the peak-vs-Π plot (solid: finest)."""
+    order = _finest_first(resolutions, scene.FINER)
+    return {r: _RES_STYLES[k % len(_RES_STYLES)][0] for k, r in enumerate(order)}
 
 
 def _unit_suffix(ds: xr.Dataset) -> str:

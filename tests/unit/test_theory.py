@@ -1,5 +1,6 @@
 """Reference formulas against the numbers in shared/reference/README.md §1–2."""
 
+import numpy as np
 import pytest
 
 from sphstudy import theory
@@ -86,3 +87,18 @@ def test_tait_hydrostatic_pressure_solves_the_compressible_column():
     # an incompressible fluid is the limit c0 → ∞
     assert theory.tait_hydrostatic_pressure(0.75, c0=1e5) == pytest.approx(
         theory.hydrostatic_pressure(0.75), rel=1e-8)
+
+
+def test_cylinder_slamming_coefficients():
+    # C_s = F / (½ρV²D): von Kármán's momentum force π ρ V² R gives π, Wagner's 2π ρ V² R
+    # gives 2π; Campbell & Weynberg's fit starts at 5.15, between the two, and falls with s/D
+    import math
+
+    rho, v, r = 1000.0, 3.0, 0.1
+    cs = theory.cylinder_slamming_coefficient(math.pi * rho * v * v * r, v, 2 * r)
+    assert cs == pytest.approx(theory.VON_KARMAN_CYLINDER_CS)
+    cs = theory.cylinder_slamming_coefficient(2 * math.pi * rho * v * v * r, v, 2 * r)
+    assert cs == pytest.approx(theory.WAGNER_CYLINDER_CS)
+    cw = theory.campbell_weynberg_cs(np.array([0.0, 0.01, 0.02]), 0.2)
+    assert cw[0] == pytest.approx(5.15) and math.pi < cw[0] < 2 * math.pi
+    assert np.all(np.diff(cw) < 0)

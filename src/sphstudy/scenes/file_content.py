@@ -18,8 +18,10 @@ OPTIONAL = ("name", "description", "body", "gauges", "panels", "sample_rate", "r
 #: tank faces per dimension (the top is the free surface), and the face a symmetry axis names
 FACES = {2: ("bottom", "left", "right"), 3: ("bottom", "left", "right", "front", "back")}
 SYMMETRY_FACE = {"x": "left", "y": "front"}
+#: axis names per dimension (vectors, motion-table columns), the last one vertical
+AXES = {2: ("x", "z"), 3: ("x", "y", "z")}
 #: body degrees of freedom that ``free`` may list, in the engine's order
-DOFS = {2: ("x", "z", "pitch"), 3: ("x", "y", "z", "pitch")}
+DOFS = {d: (*AXES[d], "pitch") for d in AXES}
 
 
 @dataclass(frozen=True, kw_only=True)

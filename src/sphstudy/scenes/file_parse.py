@@ -16,8 +16,8 @@ import numpy as np
 from ..fields import ConfigError
 from ..geometry import mesh_problem, polygon_area, polygon_is_simple
 from .base import Motion, frozen_array
-from .file_content import (DOFS, FACES, OPTIONAL, REQUIRED, SYMMETRY_FACE, BodyFile, PanelFile,
-                           SceneFile)
+from .file_content import (AXES, DOFS, FACES, OPTIONAL, REQUIRED, SYMMETRY_FACE, BodyFile,
+                           PanelFile, SceneFile)
 
 
 class _Reader:
@@ -150,7 +150,7 @@ def _motion_table(r: _Reader, raw: Any, dim: int, position: np.ndarray | None, a
         table = pd.read_csv(path, skipinitialspace=True)
     except (ValueError, pd.errors.ParserError) as exc:
         raise r.fail(key, raw, f"cannot be read as CSV ({exc})") from None
-    need = ["t", *(("x", "z") if dim == 2 else ("x", "y", "z"))]
+    need = ["t", *AXES[dim]]
     missing = [c for c in need if c not in table.columns]
     extra = [c for c in table.columns if c not in need + ["pitch"]]
     if missing or extra:

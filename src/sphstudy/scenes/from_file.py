@@ -19,7 +19,7 @@ from ..fields import ConfigError, spec
 from ..geometry import (lattice_block, mesh_body_particles, polygon_body_layers, wall_layers,
                         wall_shell, whole_spacings)
 from .base import BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
-from .file_content import FACES, PanelFile, SceneFile
+from .file_content import AXES, FACES, PanelFile, SceneFile
 from .file_parse import parse_scene_file
 
 def _make_params(sf: SceneFile) -> type:
@@ -48,7 +48,6 @@ class FileScene(Scene):
         self.SOLVER_DEFAULTS = dict(content.solver)
         self.DEFAULTS_WHY = (f"set in the scene file {content.source}" if content.solver
                              else "")
-        self._doc = content.source
 
     @property
     def summary(self) -> str:
@@ -74,7 +73,7 @@ class FileScene(Scene):
                 raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve the body "
                                   f"(thinnest extent {size:.3g} m) with at least 2 particles, "
                                   f"i.e. <= {size / 2:.3g} m")
-            names = ("x", "y", "z")[:dim] if dim == 3 else ("x", "z")
+            names = AXES[dim]
             for axis in range(dim - 1):
                 for side, bound, face in ((0, sf.water_lo[axis], FACES[dim][1 + 2 * axis]),
                                           (1, sf.water_hi[axis], FACES[dim][2 + 2 * axis])):
