@@ -107,6 +107,13 @@ class SolverConfig:
                                           "shifted along the surface only; empty: 0.96 × "
                                           "dim (1.92 in 2D, 2.88 in 3D)", lo=0.0, hi=3.0,
                                           optional=True)
+    # 0.9: between a particle in contact with a wall (σ ≈ 1) and the first row of a free
+    # surface (σ ≈ 0.75 at h = 1.5 Δx; the second 0.99); docs/accuracy.md, "The ringing"
+    surface_clamp: float = spec(0.0, "kernel support Σ V W (fluid and walls) below which "
+                                "walls and bodies do not compress a fluid particle: a body "
+                                "across an air gap inside the kernel is not yet in contact "
+                                "(free-surface clamp); 0: off",
+                                lo=0.0, hi=0.99)
     reorder_every: int = spec(20, "steps between reorderings of particle memory by cell",
                               lo=1, hi=100000)
     cell_reach: int = spec(2, "neighbour cells per kernel support (cell edge 2h/cell_reach)",

@@ -102,7 +102,8 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         loads=int(bool(scene.bodies) or bool(scene.segments)), spray_z=float(scene.spray_z),
         dom_lo=np.array(scene.domain_lo, dtype=np.float64),
         dom_hi=np.array(scene.domain_hi, dtype=np.float64),
-        reorder_every=int(cfg.reorder_every), **correction_params(cfg, h=h, c0=c0),
+        reorder_every=int(cfg.reorder_every), surface_clamp=float(cfg.surface_clamp),
+        **correction_params(cfg, h=h, c0=c0),
         **shifting_params(cfg, h=h, spacing=scene.spacing, dim=scene.dimension))
 
 

@@ -49,6 +49,9 @@ class Fluid(NamedTuple):
     wall_sum : (n,) Σ_b V_b W_ib over wall/body particles (penetration check):
         0 away from walls, about 0.25 for the first layer at a flat wall, 0.5 on
         the wall surface, → 1 inside the wall.
+    support : (n,) Σ_j V_j W_ij over fluid neighbours j (self included) at the last
+        evaluation; with wall_sum the particle's kernel support, ≈ 1 when full.  Only
+        formed when the free-surface clamp is on (``Params.surface_clamp``), else 0.
     wall_power : (n,) W/kg, Σ_b a_ib · v_b: power of the moving walls' and bodies'
         forces on the particle per unit mass (energy check).
     vel_half, rho_half : half-step scratch of the integrator.
@@ -69,6 +72,7 @@ class Fluid(NamedTuple):
     cs: np.ndarray
     mu: np.ndarray
     wall_sum: np.ndarray
+    support: np.ndarray
     wall_power: np.ndarray
     vel_half: np.ndarray
     rho_half: np.ndarray
@@ -265,6 +269,9 @@ class Params(NamedTuple):
     shift_surface: float
     shift_inv_wdx: float
     shift_max: float
+    # the free-surface clamp (numerics/surface.py): the kernel support Σ V W below which
+    # walls and bodies do not compress a fluid particle (0: off)
+    surface_clamp: float
 
 
 def empty_fluid(n: int, dim: int, *, shifting: bool = False) -> Fluid:
@@ -274,7 +281,7 @@ def empty_fluid(n: int, dim: int, *, shifting: bool = False) -> Fluid:
     sca = lambda: np.zeros(n)  # noqa: E731
     return Fluid(pos=vec(), vel=vec(), rho=sca(), mass=sca(),
                  ids=np.arange(n, dtype=np.int64), acc=vec(), drho=sca(),
-                 p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), wall_power=sca(),
+                 p=sca(), cs=sca(), mu=sca(), wall_sum=sca(), support=sca(), wall_power=sca(),
                  vel_half=vec(), rho_half=sca(),
                  packed=np.zeros((n, 2 * dim + PACK_SCALARS)),
                  shift_grad=np.zeros((n if shifting else 0, 2 * dim + 1 + dim * dim)))

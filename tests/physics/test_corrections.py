@@ -19,11 +19,13 @@ A = 0.25
 G = 9.81
 T_GATE = np.linspace(1.0, 2.5, 7)      # Martin & Moyce times of the gate-corrected check
 CORRECTED = [c for c in CORRECTION_NAMES if c != "none"]   # every correction of the table
-#: the dam-break variants: every correction, and particle shifting with the two schemes it
-#: is meant to combine with (δ+-SPH; Riemann SPH with shifting)
+#: the dam-break variants: every correction, particle shifting with the two schemes it is
+#: meant to combine with (δ+-SPH; Riemann SPH with shifting), and the free-surface clamp
+#: (numerics/surface.py) with Riemann SPH
 VARIANTS = {**{c: {"correction": c} for c in CORRECTION_NAMES},
             "delta+shifting": {"correction": "delta", "shifting": 2.0},
-            "riemann+shifting": {"correction": "riemann", "shifting": 2.0}}
+            "riemann+shifting": {"correction": "riemann", "shifting": 2.0},
+            "riemann+clamp": {"correction": "riemann", "surface_clamp": 0.9}}
 
 
 def pressure_noise(sim, scale):
@@ -69,7 +71,7 @@ def test_correction_cuts_noise_and_keeps_the_front(dam_breaks, corr):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("corr", [*CORRECTED, "delta+shifting"])
+@pytest.mark.parametrize("corr", [*CORRECTED, "delta+shifting", "riemann+clamp"])
 def test_hydrostatic_tank_with_correction(corr):
     # same criteria as the engine core: 1 % below 3h, 0.2 % of ρ g H above; measured
     # shepard 0.55 % / 0.09 %, delta 0.84 % / 0.1 %, rusanov < 0.8 % / 0.19 % (δ-SPH and

@@ -73,8 +73,11 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     ds = run("wedge2d", correction=correction, threads=threads, progress=False, **overrides)
     params = scene_params(ds)
     eps = float(solver_settings(ds)["rusanov_eps"])
+    settings = solver_settings(ds)
     row = {"correction": correction, "rusanov_eps": eps,
-           "series": series_name(correction, eps), "spacing_m": float(ds.attrs["spacing"]),
+           "series": series_name(correction, eps),
+           "surface_clamp": float(settings.get("surface_clamp") or 0.0),
+           "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],
            "end_time_s": round(float(ds.time.values[-1]), 9),
            "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
@@ -115,7 +118,8 @@ def wedge_spread_table(sample_rates, *, correction: str = "rusanov", threads: in
 
 
 def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "rusanov",
-                   threads: int, window: tuple[float, float] = (0.002, 0.0065)) -> dict:
+                   threads: int, window: tuple[float, float] = (0.002, 0.0065),
+                   **overrides) -> dict:
     """How far the wedge's pressure peak runs ahead of Wagner's wetted half-width.
 
     Runs ``wedge2d`` (10°, 3 m/s) at ``spacing`` (m) and h = ``h_factor`` Δx to the end
@@ -125,9 +129,11 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
     and in smoothing lengths.  A peak that leads by d reaches a gauge at horizontal x
     when Wagner's c is at x − d, so its arrival error is about −d / x:
     ``arrival_P1`` … for the scene's gauges (0.15, 0.30, 0.45 m along the face).
+    ``overrides`` go to :func:`sphstudy.run` (e.g. ``surface_clamp``) and into the row.
     """
     ds = run("wedge2d", spacing=spacing, h_factor=h_factor, correction=correction,
-             end_time=window[1], snapshot_interval=0.0005, threads=threads, progress=False)
+             end_time=window[1], snapshot_interval=0.0005, threads=threads, progress=False,
+             **overrides)
     r = accuracy.wedge_peak_positions(ds)
     t = r.snapshot_time.values
     m = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
@@ -136,7 +142,7 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
     row = {"spacing_m": spacing, "h_m": h, "h_over_dx": h / spacing, "correction": correction,
            "n_fluid": int(ds.attrs["n_fluid"]), "wall_s": float(ds.attrs["wall_time_s"]),
            "snapshots": int(m.sum()), "offset_m": offset, "offset_dx": offset / spacing,
-           "offset_h": offset / h}
+           "offset_h": offset / h, **overrides}
     params = scene_params(ds)
     for k, s in enumerate(params["gauges"], start=1):
         row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(params["deadrise"])))

@@ -186,10 +186,10 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder):
                b.wet, b.packed)
     if f.pos.shape[1] == 2:
         fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
-                       f.wall_power, f.shift_grad)
+                       f.support, f.wall_power, f.shift_grad)
     else:
         fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
-                       f.wall_power, f.shift_grad)
+                       f.support, f.wall_power, f.shift_grad)
 
 
 @njit(cache=True)

@@ -1,7 +1,9 @@
 """Rates of the fluid: dv/dt and dρ/dt of every fluid particle, summed over its fluid and
 wall/body neighbours (the pair terms of :mod:`.pairs`, the wall side of :mod:`.walls`,
 the correction's diffusion term of :mod:`.corrections`), with gravity along −z; with
-particle shifting on, the same pair loop also forms the shifting sums (:mod:`.shifting`).
+particle shifting on, the same pair loop also forms the shifting sums (:mod:`.shifting`),
+and with the free-surface clamp on, the kernel support that limits the walls' share of
+the continuity equation (:mod:`.surface`).
 
 The 2D and 3D sums are deliberate twins: written out per dimension, the pair loop keeps
 its coordinates in registers, which the dimension-generic loops elsewhere do not.
@@ -17,6 +19,7 @@ from .neighbors import cell_window, row_span, window_row
 from .pairs import pair_momentum_continuity
 from .shifting import shift_pair
 from .smoothing import wendland_c2
+from .surface import wall_compression
 from .walls import wall_side_pr
 
 # packed-row columns of the scalars in 2D (2 dim = 4) and 3D (2 dim = 6)
@@ -32,13 +35,16 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     ``window`` is the point's :func:`~.neighbors.cell_window`.  Returns (ax, az, dρ, μmax,
     Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1, W/kg; the last two (V_j = m_j/ρ_j:
     the penetration check; a_ij · v_j: the power per unit fluid mass of the wall
-    particles' forces, zero for fixed walls) are only formed when ``wall_pass``.  With
+    particles' forces, zero for fixed walls) are only formed when ``wall_pass``, except
+    Σ V_j W_ij, which the fluid pass forms too when the free-surface clamp is on
+    (``prm.surface_clamp``: the particle's kernel support, :mod:`.surface`).  With
     shifting on, particle i's shifting sums go to row i of ``sg`` (``Fluid.shift_grad``):
     written by the fluid pass, the wall pass adds its ∇C and ∇·r.
     """
     support2 = 4.0 * prm.h * prm.h
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     shift = prm.shift_a > 0.0
+    support = prm.surface_clamp > 0.0
     sc0 = sc1 = dvr = q0 = q1 = g00 = g01 = g10 = g11 = 0.0
     cx, _, _, z_lo, z_hi = window
     ax = 0.0
@@ -67,9 +73,10 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
                 if diffuse:
                     cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i, pk[j, P2],
                                          pk[j, M2], prm)
-                if wall_pass:
+                if wall_pass or support:
                     vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), prm.h,
                                                               prm.alpha_d)
+                if wall_pass:
                     pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
                 if shift:
                     fv, cw = shift_pair(fw, r2, pk[j, M2], pk[j, R2], prm)
@@ -118,6 +125,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
     support2 = 4.0 * prm.h * prm.h
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     shift = prm.shift_a > 0.0
+    support = prm.surface_clamp > 0.0
     sc0 = sc1 = sc2 = dvr = q0 = q1 = q2 = 0.0
     g00 = g01 = g02 = g10 = g11 = g12 = g20 = g21 = g22 = 0.0
     cx, y_lo, y_hi, z_lo, z_hi = window
@@ -151,9 +159,10 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
                     if diffuse:
                         cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R3], p_i,
                                              pk[j, P3], pk[j, M3], prm)
-                    if wall_pass:
+                    if wall_pass or support:
                         vw += pk[j, M3] / pk[j, R3] * wendland_c2(math.sqrt(r2), prm.h,
                                                                   prm.alpha_d)
+                    if wall_pass:
                         pw += cm * (rx * pk[j, 3] + ry * pk[j, 4] + rz * pk[j, 5])
                     if shift:
                         fv, cw = shift_pair(fw, r2, pk[j, M3], pk[j, R3], prm)
@@ -208,9 +217,12 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power, shift_grad):
+def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wall_power,
+                   shift_grad):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
-    wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check) and
+    wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check), support =
+    Σ_j V_j W_ij over the fluid neighbours (0 unless the free-surface clamp is on: then the
+    walls compress a particle only in full support, :mod:`.surface`) and
     wall_power = Σ_b a_ib · v_b (W/kg), the power of the moving walls' forces on the
     particle per unit mass (energy check), and with shifting on the particle's
     shifting sums into shift_grad (:func:`~.shifting.shift_columns`).
@@ -231,7 +243,7 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power,
         pr_i = fpk[k, P2]
         cs_i = fpk[k, C2]
         window = cell_window(xi, zi, 0.0, 2, grid.lo, grid.inv_cell, dims, rc)
-        ax, az, dr, mu, _, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
+        ax, az, dr, mu, vf, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
                                             grid.f_start, window, rc, dims, prm.alpha, prm,
                                             False, shift_grad, i)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
@@ -240,14 +252,16 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power,
                                                 prm.alpha_wall, prm, True, shift_grad, i)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
-        drho[i] = dr + bdr
+        drho[i] = dr + wall_compression(bdr, vf + vw, prm)
         mu_out[i] = max(mu, bmu)
         wall_sum[i] = vw
+        support[i] = vf
         wall_power[i] = pw
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power, shift_grad):
+def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wall_power,
+                   shift_grad):
     """As :func:`fluid_rates_2d` in 3D."""
     dims = grid.dims
     rc = grid.reach
@@ -263,7 +277,7 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power,
         pr_i = fpk[k, P3]
         cs_i = fpk[k, C3]
         window = cell_window(xi, yi, zi, 3, grid.lo, grid.inv_cell, dims, rc)
-        ax, ay, az, dr, mu, _, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i,
+        ax, ay, az, dr, mu, vf, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i,
                                                 fpk, grid.f_start, window, rc, dims,
                                                 prm.alpha, prm, False, shift_grad, i)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
@@ -273,7 +287,8 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, wall_power,
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g
-        drho[i] = dr + bdr
+        drho[i] = dr + wall_compression(bdr, vf + vw, prm)
         mu_out[i] = max(mu, bmu)
         wall_sum[i] = vw
+        support[i] = vf
         wall_power[i] = pw
