@@ -203,3 +203,31 @@ def test_ideal_gauge_error_is_the_root_peak_for_a_point_gauge():
     assert evidence.ideal_gauge_error(x, 1e-5) == pytest.approx(357.1 / 350.0 - 1, abs=0.005)
     assert evidence.ideal_gauge_error(x, 0.006) < evidence.ideal_gauge_error(x, 0.0045) < 0.02
 
+
+
+def test_the_ringing_summary_finds_a_known_wave_on_a_synthetic_record():
+    # a 300 kPa pulse at P2 with a wave on every record, three tones (2.5 kHz at 20 kPa,
+    # 3.7 and 5.3 kHz at 10 kPa, so that its correlation has one maximum) running along
+    # the face towards the keel at 250 m/s: the summary must give back its rms, its main
+    # frequency (to the periodogram's 1/3 ms resolution) and its speed
+    from sphstudy.evidence.ringing import ringing_summary
+    rate, speed = 1e5, 250.0
+    tones = ((2500.0, 2e4), (3700.0, 1e4), (5300.0, 1e4))
+    t = np.arange(0.004, 0.0135, 1 / rate)
+    s = np.arange(0.1, 0.5, 0.004)
+    t_peak = 0.0116
+    pulse = 3e5 * np.exp(-0.5 * ((t - t_peak) / 1e-3) ** 2)
+
+    def wave(x):
+        return sum(a * np.sin(2 * np.pi * f * (t + x / speed)) for f, a in tones)
+
+    face = np.column_stack([pulse + wave(x) for x in s])
+    at_p2 = np.column_stack([pulse + wave(0.3)] * 3)
+    rec = {"t": t, "face": face, "face_s": s, "gauge": at_p2, "normal": at_p2,
+           "fixed": np.column_stack([wave(0.0)] * 3), "c0": 267.0, "steps": 1, "wall_s": 1.0}
+    row = ringing_summary(rec)
+    rms = np.sqrt(sum(a * a / 2 for _, a in tones))
+    assert abs(row["t_peak_s"] - t_peak) < 2e-5
+    assert abs(row["gauge_pi2_ring_rms_pa"] / rms - 1) < 0.05
+    assert abs(row["gauge_pi2_ring_hz"] - 2500.0) <= 1 / 3e-3
+    assert abs(row["face_speed_m_s"] / speed - 1) < 0.05

@@ -31,6 +31,7 @@ $defs:
       tank_half_width: {type: number, exclusiveMinimum: 0}
       tank_depth: {type: number, exclusiveMinimum: 0}
       end_time: {type: number, exclusiveMinimum: 0}
+      surface_clamp: {type: number, minimum: 0, exclusiveMaximum: 1}
       rates: {$ref: "#/$defs/positive_list", description: sample rates (wedge_spread), Hz}
 properties:
   threads: {type: integer, minimum: 1, description: numba threads of every run}
@@ -84,6 +85,17 @@ properties:
         correction: {type: string}
         spacings: {$ref: "#/$defs/positive_list"}
         h_factors: {$ref: "#/$defs/positive_list"}
+  wedge_ringing:
+    type: array
+    items:
+      type: object
+      required: [label, correction]
+      description: >
+        one high-rate record of the wedge's face, gauges and points in the water
+        (sphstudy.evidence.ringing); other keys are scene parameters or solver settings
+      properties:
+        label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        correction: {type: string}
   stress:
     type: object
     required: [base, plate_sink, samples, cfl, cfl_sweeps, c0_factor, alpha, wedge_speed,

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 from ..state import CORRECTION_NAMES
 from .ladders import dam_break_row, hydrostatic_row
+from .ringing import ringing_row
 from .stress import stress_cases, stress_row
 from .tables import RUSANOV_EPS
 from .wedge import cost_vs_error_row, wedge_root_row, wedge_scene_check
@@ -19,7 +20,7 @@ from .wedge import cost_vs_error_row, wedge_root_row, wedge_scene_check
 TABLES = {"wedge_ladder": "cost_vs_error.csv", "hydrostatic_ladder": "hydrostatic_ladder.csv",
           "dam_break_ladder": "dam_break_ladder.csv", "wedge_coarse": "wedge_coarse.csv",
           "wedge_spread": "wedge_spread.csv", "wedge_root": "wedge_root.csv",
-          "stress": "stability.csv"}
+          "wedge_ringing": "wedge_ringing.csv", "stress": "stability.csv"}
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,8 @@ def plan(grids: dict) -> list[EvidenceRun]:
             for hf in g.get("h_factors", [1.5]):
                 add("wedge_root", correction=g.get("correction", "rusanov"), spacing=float(dx),
                     h_factor=float(hf))
+    for g in grids.get("wedge_ringing", []):
+        add("wedge_ringing", **g)
     stress = grids.get("stress")
     if stress:
         for corr in _corrections(stress):
@@ -105,6 +108,8 @@ def run_rows(run: EvidenceRun, grids: dict, *, threads: int, echo=None) -> list[
         return [wedge_scene_check(s.pop("correction"), threads=threads, **s)]
     if run.experiment == "wedge_root":
         return [wedge_root_row(s.pop("spacing"), threads=threads, **s)]
+    if run.experiment == "wedge_ringing":
+        return [ringing_row(threads=threads, **s)]
     if run.experiment == "stress":
         cases = [c for c in stress_cases(grids["stress"], [s["correction"]])
                  if c.sweep == s["sweep"]]
