@@ -44,11 +44,21 @@ wedge_spread:
   - {correction: rusanov, spacing: 0.003, end_time: 0.02, rates: [19990, 20010]}
   - {correction: rusanov, rusanov_eps: 1.0, spacing: 0.002, tank_half_width: 1.5,
      tank_depth: 1.0, end_time: 0.02, rates: [20000, 19990, 20010]}
+  - {correction: riemann, surface_clamp: 0.9, end_time: 0.02, rates: [20000, 19990, 20010]}
 
 # where the wedge's pressure peak runs against Wagner's c(t) (wedge_root.csv)
 wedge_root:
   - {spacings: [0.008, 0.006, 0.004, 0.003, 0.002]}
   - {spacings: [0.004], h_factors: [1.2, 2.0]}
+
+# where the ringing comes from (wedge_ringing.csv): the 4 mm wedge's face, P2 gauges and
+# points in the water recorded at 100 kHz from 4 to 13.5 ms (sphstudy.evidence.ringing)
+wedge_ringing:
+  - {label: riemann, correction: riemann}
+  - {label: riemann_depth1, correction: riemann, tank_depth: 1.0}
+  - {label: riemann_c0x2, correction: riemann, c0_factor: 20.0}
+  - {label: riemann_slip, correction: riemann, wall_alpha: 0.0}
+  - {label: riemann_clamp, correction: riemann, surface_clamp: 0.9}
 
 # the stability stress map (stability.csv, stability.png): CFL against each axis
 stress:
