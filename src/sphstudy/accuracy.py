@@ -26,9 +26,10 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
 
     Returns ``{gauge: {"peak_raw", "peak_cfc", "arrival", "arrival_cfc": e, "x": m}}``
     with relative errors (1) of the Π = ``ratio`` gauge's peak against the
-    Zhao–Faltinsen peak (10°; Wagner's ½ρċ² at other angles) and of the raw and the
-    filtered peak's time against Wagner's contact time at the gauge's horizontal
-    position x (the J211 filter runs forward and backward, so it shifts no peak in
+    Zhao–Faltinsen peak at the run's deadrise (:func:`sphstudy.theory.zhao_faltinsen_cp`;
+    beyond its table, 40°, Wagner's ½ρċ²) and of the raw and the filtered peak's time
+    against Wagner's contact time at the gauge's horizontal position x (the J211 filter
+    runs forward and backward, so it shifts no peak in
     time; it keeps a single noise spike from deciding the arrival).  ``cfc`` None
     skips the filter (the *_cfc entries NaN), for runs sampled below the 10 kHz
     that CFC 1000 needs.
@@ -36,7 +37,8 @@ def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
     p = scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
     rho0 = float(ds.attrs["rho0"])
-    ref = (theory.zhao_faltinsen_peak_pressure(v, rho0=rho0) if beta == 10.0
+    ref = (theory.zhao_faltinsen_peak_pressure(v, deadrise=beta, rho0=rho0)
+           if beta <= theory.ZHAO_FALTINSEN_MAX_DEADRISE
            else theory.wagner_peak_pressure(beta, v, rho0=rho0))
     t = ds.time.values
     rate = sample_rate_of(ds.time.values)

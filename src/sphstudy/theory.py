@@ -155,15 +155,52 @@ def mlm_peak_pressure(deadrise_deg: float, velocity: float, *, rho0: float = 100
 #: (209.3 / 249.3, docs/reference.md §1); the nonlinear force lies between the two.
 MLM_FORCE_RATIO_10DEG = 209.3 / 249.3
 
-#: Zhao & Faltinsen (1993) similarity solution, 10° deadrise: peak Cp (recalled; treat Wagner
-#: ± 3 % as its band until the paper is at hand).
+#: Zhao & Faltinsen (1993), J. Fluid Mech. 246, table 1: peak pressure coefficient
+#: Cp_max = p_max / (½ ρ V²) of the similarity solution (fully nonlinear, incompressible,
+#: constant V, no gravity) by deadrise angle (deg).  Recalled, not read in the paper
+#: (docs/reference.md §1): the 10° value reproduces the 350 kPa the seed paper quotes, and
+#: the ratio to Wagner's π²/(4 tan²β) falls smoothly with β (0.997 at 4°, 0.981 at 10°,
+#: 0.954 at 20°, 0.936 at 30°, 0.932 at 40°), as a table of one solution would.
+ZHAO_FALTINSEN_CP = {4.0: 503.030, 7.5: 140.587, 10.0: 77.847, 15.0: 33.271, 20.0: 17.774,
+                     25.0: 10.691, 30.0: 6.927, 40.0: 3.266}
+
+#: The largest tabulated deadrise (deg).
+ZHAO_FALTINSEN_MAX_DEADRISE = max(ZHAO_FALTINSEN_CP)
+
+#: The 10° entry, rounded as the project has quoted it (≈ 350 kPa at 3 m/s).
 ZHAO_FALTINSEN_CP_10DEG = 77.85
 
 
-def zhao_faltinsen_peak_pressure(velocity: float, *, rho0: float = 1000.0) -> float:
-    """Peak pressure of the Zhao–Faltinsen similarity solution at 10° deadrise, Pa (≈ 350 kPa
-    at 3 m/s)."""
-    return 0.5 * rho0 * velocity ** 2 * ZHAO_FALTINSEN_CP_10DEG
+def zhao_faltinsen_cp(deadrise_deg: float) -> float:
+    """Peak pressure coefficient of the Zhao–Faltinsen similarity solution at ``deadrise_deg``.
+
+    The tabulated value (:data:`ZHAO_FALTINSEN_CP`) at a tabulated angle; between them
+    Wagner's π²/(4 tan²β) times the table's ratio to it, interpolated linearly in β (the
+    ratio is smooth, 0.93–1.0); below 4° the ratio goes linearly to 1 at 0° (Wagner is the
+    small-angle limit).  Outside 0° < β ≤ 40° it raises ValueError: beyond the table the
+    maximum may leave the jet root (Wagner's keel pressure ρVċ exceeds his root peak above
+    38°), so no extrapolation is safe.
+    """
+    beta = float(deadrise_deg)
+    if not 0.0 < beta <= ZHAO_FALTINSEN_MAX_DEADRISE:
+        raise ValueError(f"deadrise {beta!r}°: the Zhao–Faltinsen table covers "
+                         f"0 < β <= {ZHAO_FALTINSEN_MAX_DEADRISE:g}°")
+    if beta in ZHAO_FALTINSEN_CP:
+        return ZHAO_FALTINSEN_CP[beta]
+    angles = np.array(sorted(ZHAO_FALTINSEN_CP))
+    wagner = np.pi ** 2 / (4.0 * np.tan(np.radians(angles)) ** 2)
+    ratio = np.array([ZHAO_FALTINSEN_CP[a] for a in angles]) / wagner
+    r = float(np.interp(beta, np.concatenate([[0.0], angles]), np.concatenate([[1.0], ratio])))
+    return r * math.pi ** 2 / (4.0 * math.tan(math.radians(beta)) ** 2)
+
+
+def zhao_faltinsen_peak_pressure(velocity: float, *, deadrise: float = 10.0,
+                                 rho0: float = 1000.0) -> float:
+    """Peak pressure ½ ρ V² Cp_max of the Zhao–Faltinsen similarity solution, Pa (≈ 350 kPa
+    at 10°, 3 m/s; :func:`zhao_faltinsen_cp`).  With constant V the solution is
+    self-similar, so every point of the face sees this peak as the jet root passes it."""
+    cp = ZHAO_FALTINSEN_CP_10DEG if deadrise == 10.0 else zhao_faltinsen_cp(deadrise)
+    return 0.5 * rho0 * velocity ** 2 * cp
 
 
 #: Slamming coefficient C_s = F / (½ ρ V² D) of a circular cylinder (diameter D) entering

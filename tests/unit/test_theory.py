@@ -70,6 +70,27 @@ def test_logvinovich_and_zhao_faltinsen_numbers():
     assert theory.zhao_faltinsen_peak_pressure(3.0) == pytest.approx(350e3, rel=0.005)
 
 
+def test_zhao_faltinsen_table_sits_below_wagner_and_joins_it_at_small_angles():
+    # the nonlinear similarity solution's peak lies below Wagner's linear ½ρċ² by a share
+    # that grows with β (the jet-root geometry departs from the flat-plate picture), so the
+    # ratio must fall monotonically from 1 (β → 0) and stay above 0.9 up to 40°; the table's
+    # own entries are returned exactly and the interpolation is continuous at them
+    import math
+    angles = np.linspace(0.5, 40.0, 160)
+    wagner = np.array([math.pi ** 2 / (4 * math.tan(math.radians(b)) ** 2) for b in angles])
+    ratio = np.array([theory.zhao_faltinsen_cp(b) for b in angles]) / wagner
+    assert np.all(np.diff(ratio) <= 1e-12) and ratio[0] > 0.99 and ratio.min() > 0.9
+    for beta, cp in theory.ZHAO_FALTINSEN_CP.items():
+        assert theory.zhao_faltinsen_cp(beta) == cp
+        assert theory.zhao_faltinsen_cp(beta - 1e-6) == pytest.approx(cp, rel=1e-5)
+    # 20° at 4 m/s: ½ ρ V² Cp = 8000 × 17.774
+    assert theory.zhao_faltinsen_peak_pressure(4.0, deadrise=20.0) == pytest.approx(142.19e3,
+                                                                                   rel=1e-4)
+    for bad in (0.0, 45.0):
+        with pytest.raises(ValueError, match="deadrise"):
+            theory.zhao_faltinsen_cp(bad)
+
+
 def test_tait_hydrostatic_pressure_solves_the_compressible_column():
     # dp/dd = g ρ(p), ρ = ρ0 (1 + p/B)^(1/γ): the closed form against a tight ODE
     # solution (rtol 1e-11, so 1e-9 is the closed form's error, not the solver's)
