@@ -60,6 +60,17 @@ plate_spread:
   - {correction: riemann, b_over_s: 35, end_time: 0.05, rates: [20000]}
   - {correction: rusanov, b_over_s: 35, end_time: 0.05, rates: [20000]}
 
+# the same engine on other wedges (wedge_angles.csv): 20°, 30° and 45° deadrise at 2-6 m/s,
+# spacing 1/100 of the wetted half-width at chine wetting, against the Zhao–Faltinsen
+# similarity solution (which has no gravity: the gravity-free runs isolate its share)
+wedge_angles:
+  - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010]}
+  - {deadrise: 20, velocities: [2.0, 6.0]}
+  - {deadrise: 20, velocities: [3.0], gravity: 0.0}
+  - {deadrise: 30, velocities: [3.0]}
+  - {deadrise: 45, velocities: [3.0, 6.0]}
+  - {deadrise: 45, velocities: [3.0], gravity: 0.0}
+
 # where the wedge's pressure peak runs against Wagner's c(t) (wedge_root.csv)
 wedge_root:
   - {spacings: [0.008, 0.006, 0.004, 0.003, 0.002]}

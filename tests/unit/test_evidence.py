@@ -213,6 +213,32 @@ def test_still_tank_rung_records_its_sound_speed():
     assert all(np.isfinite(row[f"tait_error_pi{k}"]) for k in (1, 2))
 
 
+def test_wedge_angle_rows_scale_with_the_entry_speed():
+    # Without gravity and with c0 = 10 ċ ∝ V the engine has no scale of its own in V: at
+    # twice the speed and twice the sample rate every step and sample falls at the same
+    # fraction of the run, so a 20° wedge (spacing 1/25 of the wetted half-width, a few
+    # seconds a run) must give the same peaks over ½ ρ V² Cp_max and the same arrivals,
+    # up to the rounding of the scaled numbers (1e-6 bounds what 10⁴ steps of rounding
+    # grow into here; a speed-dependent term, e.g. an absolute floor, would show at
+    # the per-cent level)
+    rows = [evidence.wedge_angle_row(20.0, v, threads=1, per_half_width=25.0,
+                                     sample_rate=5000.0 * v, gravity=0.0)
+            for v in (2.0, 4.0)]
+    slow, fast = rows
+    assert slow["deadrise_deg"] == 20.0 and fast["velocity_m_s"] == 4.0
+    assert slow["gravity_m_s2"] == 0.0 and slow["correction"] == "riemann"
+    assert slow["steps"] == fast["steps"] and fast["c0_m_s"] == pytest.approx(2 * slow["c0_m_s"])
+    assert fast["reference"] == "zhao_faltinsen"
+    assert fast["reference_kPa"] == pytest.approx(4 * slow["reference_kPa"])
+    for key in ("P1_peak_raw", "P2_peak_raw", "P3_peak_raw", "P2_arrival", "force_l2_wagner"):
+        assert np.isfinite(slow[key]) and fast[key] == pytest.approx(slow[key], abs=1e-6), key
+    # the ideal gauge's share depends on the geometry only; at this coarse spacing its
+    # support (radius 4 h = 9 cm) spans a third of P2's wetted half-width, so it reads well
+    # below the root peak (−26 %); the bounds are loose, test_theory checks the function
+    assert fast["P2_ideal_gauge"] == pytest.approx(slow["P2_ideal_gauge"], abs=1e-9)
+    assert -0.5 < slow["P2_ideal_gauge"] < 0.0
+
+
 def test_ideal_gauge_error_is_the_root_peak_for_a_point_gauge():
     # a point gauge reads Wagner's ½ρċ² = 357.1 kPa, +2.0 % over the Zhao–Faltinsen 350 kPa;
     # the Π = 2 gauge of the 2 mm rung (hg = 6 mm) reads less

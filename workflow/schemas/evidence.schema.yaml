@@ -98,6 +98,20 @@ properties:
         b_over_s: {type: number, exclusiveMinimum: 0}
         end_time: {type: number, exclusiveMinimum: 0}
         rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
+  wedge_angles:
+    type: array
+    items:
+      type: object
+      required: [deadrise, velocities]
+      additionalProperties: false
+      description: >
+        the wedge at another deadrise with the scene's engine settings, spacing 1/100 of
+        the wetted half-width at chine wetting (sphstudy.evidence.wedge_angle_row)
+      properties:
+        deadrise: {type: number, exclusiveMinimum: 0, maximum: 45}
+        velocities: {$ref: "#/$defs/positive_list", description: entry speeds, m/s}
+        rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
+        gravity: {type: number, minimum: 0, description: "m/s², default the solver's"}
   wedge_ringing:
     type: array
     items:

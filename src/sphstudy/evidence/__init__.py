@@ -1,6 +1,6 @@
 """The experiments behind ``docs/accuracy.md``: the wedge's cost-vs-error ladder, its
 run-to-run spread and peak position, the plate's run-to-run spread, the still-tank and
-dam-break ladders, and the stability stress map.
+dam-break ladders, the wedge at other deadrise angles, and the stability stress map.
 
 Their grids are ``config/evidence.yaml``; :func:`plan` turns them into runs and
 :func:`run_rows` runs one.  The workflow's ``evidence`` target makes one job per run and
@@ -15,8 +15,8 @@ from .stress import (StressCase, nan_outside_dry, stability_summary, stability_t
                      stress_cases, stress_row, stress_settings)
 from .tables import (RUSANOV_EPS, convergence_order, ladder_series, monotone_over_last,
                      peak_rss_mb, rung_spread, series_name, spread_summary)
-from .wedge import (cost_vs_error_row, ideal_gauge_error, wedge_root_row, wedge_scene_check,
-                    wedge_spread_table)
+from .wedge import (cost_vs_error_row, ideal_gauge_error, wedge_angle_row, wedge_root_row,
+                    wedge_scene_check, wedge_spread_table)
 
 __all__ = ["PLATE_RATIOS", "RUSANOV_EPS", "TABLES", "EvidenceRun", "StressCase",
            "convergence_order", "cost_vs_error_row", "dam_break_row",
@@ -25,5 +25,5 @@ __all__ = ["PLATE_RATIOS", "RUSANOV_EPS", "TABLES", "EvidenceRun", "StressCase",
            "nan_outside_dry", "peak_rss_mb", "plan", "plate_row", "plate_scene_check",
            "rung_spread", "run_rows", "series_name", "spread_summary",
            "stability_summary", "stability_table", "stress_cases", "stress_row",
-           "stress_settings", "wedge_root_row", "wedge_scene_check",
+           "stress_settings", "wedge_angle_row", "wedge_root_row", "wedge_scene_check",
            "wedge_spread_table"]

@@ -15,14 +15,14 @@ from .plate import plate_scene_check
 from .ringing import ringing_row
 from .stress import stress_cases, stress_row
 from .tables import RUSANOV_EPS
-from .wedge import cost_vs_error_row, wedge_root_row, wedge_scene_check
+from .wedge import cost_vs_error_row, wedge_angle_row, wedge_root_row, wedge_scene_check
 
 #: experiment → the table (file name) its rows make
 TABLES = {"wedge_ladder": "cost_vs_error.csv", "hydrostatic_ladder": "hydrostatic_ladder.csv",
           "dam_break_ladder": "dam_break_ladder.csv", "wedge_coarse": "wedge_coarse.csv",
           "wedge_spread": "wedge_spread.csv", "wedge_root": "wedge_root.csv",
           "wedge_ringing": "wedge_ringing.csv", "plate_spread": "plate_spread.csv",
-          "stress": "stability.csv"}
+          "wedge_angles": "wedge_angles.csv", "stress": "stability.csv"}
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,13 @@ def plan(grids: dict) -> list[EvidenceRun]:
         for rate in g["rates"]:
             add("plate_spread", **{k: v for k, v in g.items() if k != "rates"},
                 sample_rate=float(rate))
+    for g in grids.get("wedge_angles", []):
+        for v in g["velocities"]:
+            for rate in g.get("rates", [None]):
+                extra = {} if rate is None else {"sample_rate": float(rate)}
+                if "gravity" in g:
+                    extra["gravity"] = float(g["gravity"])
+                add("wedge_angles", deadrise=float(g["deadrise"]), velocity=float(v), **extra)
     for g in grids.get("wedge_root", []):
         for dx in g["spacings"]:
             for hf in g.get("h_factors", [1.5]):
@@ -114,6 +121,8 @@ def run_rows(run: EvidenceRun, grids: dict, *, threads: int, echo=None) -> list[
         return [wedge_scene_check(s.pop("correction"), threads=threads, **s)]
     if run.experiment == "plate_spread":
         return [plate_scene_check(s.pop("correction"), threads=threads, **s)]
+    if run.experiment == "wedge_angles":
+        return [wedge_angle_row(s.pop("deadrise"), s.pop("velocity"), threads=threads, **s)]
     if run.experiment == "wedge_root":
         return [wedge_root_row(s.pop("spacing"), threads=threads, **s)]
     if run.experiment == "wedge_ringing":

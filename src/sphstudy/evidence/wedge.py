@@ -16,6 +16,7 @@ from .. import accuracy, theory
 from ..filters import sample_rate_of
 from ..output import scene_params, solver_settings
 from ..run import run
+from ..scenes.wedge import WedgeParams
 from .tables import RUSANOV_EPS, peak_rss_mb, series_name
 
 
@@ -59,7 +60,7 @@ def ideal_gauge_error(x: float, hg: float, *, deadrise: float = 10.0,
     reads in Wagner's exact flow (theory.wagner_gauge_peak), relative to the Zhao–Faltinsen
     peak: the error of a perfect solver's raw peak, from the gauge's averaging alone."""
     ideal = theory.wagner_gauge_peak(x, hg, deadrise, velocity)
-    return ideal / theory.zhao_faltinsen_peak_pressure(velocity) - 1.0
+    return ideal / theory.zhao_faltinsen_peak_pressure(velocity, deadrise=deadrise) - 1.0
 
 
 def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
@@ -147,4 +148,50 @@ def wedge_root_row(spacing: float, *, h_factor: float = 1.5, correction: str = "
     params = scene_params(ds)
     for k, s in enumerate(params["gauges"], start=1):
         row[f"arrival_P{k}"] = -offset / (s * math.cos(math.radians(params["deadrise"])))
+    return row
+
+
+def wedge_angle_row(deadrise: float, velocity: float, *, threads: int,
+                    per_half_width: float = 100.0, sample_rate: float | None = None,
+                    **overrides) -> dict:
+    """The generality check: a ``wedge2d`` run at another deadrise and speed with the
+    scene's engine settings unchanged, against the Zhao–Faltinsen similarity solution
+    (``reference``; beyond its table, 40°, Wagner's ½ ρ ċ², as ``reference_kPa`` says).
+
+    The spacing is the wetted half-width at chine wetting, c_end = keel_to_chine · cos β,
+    over ``per_half_width`` (the tank, the gauges along the face and the run's end scale
+    with the wedge already).  Per gauge at Π = 2: the raw and CFC 1000 peak against
+    ½ ρ V² Cp_max (:func:`sphstudy.theory.zhao_faltinsen_cp`), ``*_ideal_gauge`` — what an
+    ideal gauge of the same size reads in Wagner's flow, relative to Wagner's own peak
+    (the gauge's smoothing share, :func:`sphstudy.theory.wagner_gauge_peak`) — and the
+    raw arrival against Wagner's contact time (the similarity solution's peak sits lower
+    than Wagner's at large β, so a late arrival there is physical); the force's L2 error
+    against Wagner over the wetting phase.  ``sample_rate`` (Hz) perturbs the run by
+    fractions of a step; ``overrides`` go to :func:`sphstudy.run`.
+    """
+    chine = overrides.get("keel_to_chine", WedgeParams().keel_to_chine)
+    c_end = chine * math.cos(math.radians(deadrise))
+    spacing = c_end / per_half_width
+    ds = run("wedge2d", deadrise=deadrise, velocity=velocity, spacing=spacing,
+             threads=threads, progress=False, sample_rate=sample_rate, **overrides)
+    settings = solver_settings(ds)
+    h = float(ds.attrs["h"])
+    row = {"deadrise_deg": deadrise, "velocity_m_s": velocity, "spacing_m": spacing,
+           "h_m": h, "correction": settings["correction"],
+           "c0_m_s": float(ds.attrs["c0"]), "gravity_m_s2": float(settings["gravity"]),
+           "reference": ("zhao_faltinsen" if deadrise <= theory.ZHAO_FALTINSEN_MAX_DEADRISE
+                         else "wagner"),
+           "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
+           "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
+           "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads}
+    wagner = theory.wagner_peak_pressure(deadrise, velocity)
+    row["reference_kPa"] = 1e-3 * (wagner if row["reference"] == "wagner" else
+                                   theory.zhao_faltinsen_peak_pressure(velocity,
+                                                                       deadrise=deadrise))
+    for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
+        for key in ("peak_raw", "peak_cfc", "arrival"):
+            row[f"{gauge}_{key}"] = e[key]
+        row[f"{gauge}_ideal_gauge"] = (theory.wagner_gauge_peak(e["x"], 2.0 * h, deadrise,
+                                                                velocity) / wagner - 1.0)
+    row["force_l2_wagner"] = accuracy.wedge_force_errors(ds)["wagner"]
     return row
