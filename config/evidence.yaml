@@ -70,6 +70,8 @@ wedge_angles:
   - {deadrise: 30, velocities: [3.0]}
   - {deadrise: 45, velocities: [3.0, 6.0]}
   - {deadrise: 45, velocities: [3.0], gravity: 0.0}
+  - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
+  - {deadrise: 30, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
 
 # where the wedge's pressure peak runs against Wagner's c(t) (wedge_root.csv)
 wedge_root:

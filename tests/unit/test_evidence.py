@@ -227,6 +227,13 @@ def test_wedge_angle_rows_scale_with_the_entry_speed():
     slow, fast = rows
     assert slow["deadrise_deg"] == 20.0 and fast["velocity_m_s"] == 4.0
     assert slow["gravity_m_s2"] == 0.0 and slow["correction"] == "riemann"
+    assert slow["riemann_walls"] is False
+    # the committed grid: 20°, 30° and 45°, perturbed by the sample rate, with and without
+    # gravity and the Riemann wall interface
+    plan = [r.settings for r in evidence.plan(GRIDS) if r.experiment == "wedge_angles"]
+    assert {s["deadrise"] for s in plan} == {20.0, 30.0, 45.0}
+    assert any(s.get("gravity") == 0.0 for s in plan) and any(s.get("riemann_walls")
+                                                              for s in plan)
     assert slow["steps"] == fast["steps"] and fast["c0_m_s"] == pytest.approx(2 * slow["c0_m_s"])
     assert fast["reference"] == "zhao_faltinsen"
     assert fast["reference_kPa"] == pytest.approx(4 * slow["reference_kPa"])

@@ -112,6 +112,7 @@ properties:
         velocities: {$ref: "#/$defs/positive_list", description: entry speeds, m/s}
         rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
         gravity: {type: number, minimum: 0, description: "m/s², default the solver's"}
+        riemann_walls: {type: boolean, description: walls through the Riemann interface}
   wedge_ringing:
     type: array
     items:

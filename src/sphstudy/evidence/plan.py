@@ -91,6 +91,8 @@ def plan(grids: dict) -> list[EvidenceRun]:
                 extra = {} if rate is None else {"sample_rate": float(rate)}
                 if "gravity" in g:
                     extra["gravity"] = float(g["gravity"])
+                if g.get("riemann_walls"):
+                    extra["riemann_walls"] = True
                 add("wedge_angles", deadrise=float(g["deadrise"]), velocity=float(v), **extra)
     for g in grids.get("wedge_root", []):
         for dx in g["spacings"]:

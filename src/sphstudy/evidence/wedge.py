@@ -179,6 +179,7 @@ def wedge_angle_row(deadrise: float, velocity: float, *, threads: int,
     row = {"deadrise_deg": deadrise, "velocity_m_s": velocity, "spacing_m": spacing,
            "h_m": h, "correction": settings["correction"],
            "c0_m_s": float(ds.attrs["c0"]), "gravity_m_s2": float(settings["gravity"]),
+           "riemann_walls": bool(settings.get("riemann_walls") or False),
            "reference": ("zhao_faltinsen" if deadrise <= theory.ZHAO_FALTINSEN_MAX_DEADRISE
                          else "wagner"),
            "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
