@@ -20,26 +20,34 @@ from .geometry import lattice_count
 from .output import scene_params, solver_settings
 
 
+def wedge_reference_peak(deadrise: float, velocity: float, *,
+                         rho0: float = 1000.0) -> tuple[float, str]:
+    """(Pa, name) of the peak a wedge's gauges are judged against: the Zhao–Faltinsen
+    similarity peak (:func:`sphstudy.theory.zhao_faltinsen_cp`) up to its table's 40°,
+    Wagner's ½ρċ² beyond it."""
+    if deadrise <= theory.ZHAO_FALTINSEN_MAX_DEADRISE:
+        return (theory.zhao_faltinsen_peak_pressure(velocity, deadrise=deadrise, rho0=rho0),
+                "zhao_faltinsen")
+    return theory.wagner_peak_pressure(deadrise, velocity, rho0=rho0), "wagner"
+
+
 def wedge_peak_errors(ds: xr.Dataset, *, ratio: float = 2.0,
                       cfc: float | None = 1000.0) -> dict:
     """Per gauge of a ``wedge2d`` run: peak (raw and CFC-filtered) and arrival errors.
 
     Returns ``{gauge: {"peak_raw", "peak_cfc", "arrival", "arrival_cfc": e, "x": m}}``
-    with relative errors (1) of the Π = ``ratio`` gauge's peak against the
-    Zhao–Faltinsen peak at the run's deadrise (:func:`sphstudy.theory.zhao_faltinsen_cp`;
-    beyond its table, 40°, Wagner's ½ρċ²) and of the raw and the filtered peak's time
-    against Wagner's contact time at the gauge's horizontal position x (the J211 filter
-    runs forward and backward, so it shifts no peak in
-    time; it keeps a single noise spike from deciding the arrival).  ``cfc`` None
+    with relative errors (1) of the Π = ``ratio`` gauge's peak against the reference peak
+    at the run's deadrise (:func:`wedge_reference_peak`) and of the raw and the filtered
+    peak's time against Wagner's contact time at the gauge's horizontal position x (the
+    J211 filter runs forward and backward, so it shifts no peak in time; it keeps a
+    single noise spike from deciding the arrival).  ``cfc`` None
     skips the filter (the *_cfc entries NaN), for runs sampled below the 10 kHz
     that CFC 1000 needs.
     """
     p = scene_params(ds)
     beta, v = p["deadrise"], p["velocity"]
     rho0 = float(ds.attrs["rho0"])
-    ref = (theory.zhao_faltinsen_peak_pressure(v, deadrise=beta, rho0=rho0)
-           if beta <= theory.ZHAO_FALTINSEN_MAX_DEADRISE
-           else theory.wagner_peak_pressure(beta, v, rho0=rho0))
+    ref, _ = wedge_reference_peak(beta, v, rho0=rho0)
     t = ds.time.values
     rate = sample_rate_of(ds.time.values)
     out = {}

@@ -176,19 +176,17 @@ def wedge_angle_row(deadrise: float, velocity: float, *, threads: int,
              threads=threads, progress=False, sample_rate=sample_rate, **overrides)
     settings = solver_settings(ds)
     h = float(ds.attrs["h"])
+    ref, ref_name = accuracy.wedge_reference_peak(deadrise, velocity)
     row = {"deadrise_deg": deadrise, "velocity_m_s": velocity, "spacing_m": spacing,
            "h_m": h, "correction": settings["correction"],
            "c0_m_s": float(ds.attrs["c0"]), "gravity_m_s2": float(settings["gravity"]),
            "riemann_walls": bool(settings.get("riemann_walls") or False),
-           "reference": ("zhao_faltinsen" if deadrise <= theory.ZHAO_FALTINSEN_MAX_DEADRISE
-                         else "wagner"),
+           "reference": ref_name,
            "sample_rate_hz": round(sample_rate_of(ds.time.values), 6),
            "n_fluid": int(ds.attrs["n_fluid"]), "steps": int(ds.attrs["steps"]),
            "wall_s": float(ds.attrs["wall_time_s"]), "threads": threads}
     wagner = theory.wagner_peak_pressure(deadrise, velocity)
-    row["reference_kPa"] = 1e-3 * (wagner if row["reference"] == "wagner" else
-                                   theory.zhao_faltinsen_peak_pressure(velocity,
-                                                                       deadrise=deadrise))
+    row["reference_kPa"] = 1e-3 * ref
     for gauge, e in accuracy.wedge_peak_errors(ds, ratio=2.0).items():
         for key in ("peak_raw", "peak_cfc", "arrival"):
             row[f"{gauge}_{key}"] = e[key]
