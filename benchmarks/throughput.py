@@ -140,11 +140,14 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     corrections = [c for c in CORRECTION_NAMES if c != "none"]
     for corr in corrections:
         sims[corr] = Simulation(base.scene, dataclasses.replace(base.cfg, correction=corr))
-    # particle shifting with the two schemes it combines with, against those schemes
+    # particle shifting with the two schemes it combines with, against those schemes: at
+    # its default period (shifting_every) and shifting after every step
     shifted = ("delta", "riemann")
     for corr in shifted:
         sims[f"{corr}+shifting"] = Simulation(base.scene, dataclasses.replace(
             base.cfg, correction=corr, shifting=2.0))
+        sims[f"{corr}+shifting_every_step"] = Simulation(base.scene, dataclasses.replace(
+            base.cfg, correction=corr, shifting=2.0, shifting_every=1))
     # the walls through the Riemann interface, against riemann
     sims["riemann+walls"] = Simulation(base.scene, dataclasses.replace(
         base.cfg, correction="riemann", riemann_walls=True))
@@ -163,8 +166,11 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
            "ns_per_particle_step": ns,
            "extra_cost": {key: ns[key] / ns["bare"] - 1.0
                           for key in ("body", "body_gauges", *corrections)},
+           "shifting_every": sims["delta+shifting"].cfg.shifting_every,
            "shifting_extra_cost": {corr: ns[f"{corr}+shifting"] / ns[corr] - 1.0
                                    for corr in shifted},
+           "shifting_every_step_extra_cost": {
+               corr: ns[f"{corr}+shifting_every_step"] / ns[corr] - 1.0 for corr in shifted},
            "riemann_walls_extra_cost": ns["riemann+walls"] / ns["riemann"] - 1.0}
     nb2, nb3 = mean_neighbours(sims["hydrostatic_2d"]), mean_neighbours(sims["hydrostatic_3d"])
     out["dimension"] = {"n_fluid_2d": sims["hydrostatic_2d"].scene.n_fluid,
@@ -201,8 +207,10 @@ def print_features(fc: dict) -> None:
     """The feature costs, one line each."""
     print("extra cost per fluid particle-step against the bare dam break: "
           + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["extra_cost"].items()))
-    print("particle shifting on top of its scheme: "
-          + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["shifting_extra_cost"].items()))
+    print(f"particle shifting (every {fc['shifting_every']} steps) on top of its scheme: "
+          + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["shifting_extra_cost"].items())
+          + "; after every step: " + ", ".join(
+              f"{k} {v * 100:+.1f} %" for k, v in fc["shifting_every_step_extra_cost"].items()))
     print(f"riemann_walls on top of riemann: {fc['riemann_walls_extra_cost'] * 100:+.1f} %")
     dm = fc["dimension"]
     print(f"3D vs 2D still tank ({dm['n_fluid_3d']} / {dm['n_fluid_2d']} particles, "
@@ -218,7 +226,9 @@ def main() -> None:
                     help="the feature costs alone, into benchmarks/results/features.json "
                          "(the full record stays as it was)")
     args = ap.parse_args()
-    steps, batches = (10, 3) if args.quick else (30, 9)
+    # batches of a multiple of 2, 3 and 4 steps, so that each holds the same number of
+    # shifting steps at any period shifting_every ≤ 4
+    steps, batches = (12, 3) if args.quick else (36, 9)
     result: dict = {"machine": {"cpu": platform.processor() or platform.machine(),
                                 "cores": os.cpu_count(), "numba": numba.__version__,
                                 "python": platform.python_version(),

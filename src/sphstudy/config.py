@@ -98,6 +98,10 @@ class SolverConfig:
     shifting: float = spec(0.0, "particle shifting coefficient A of δr = −A h |v| Δt ∇C "
                            "(Lind et al. 2012 with Skillen et al. 2013's D; 0: off); "
                            "combines with every correction", lo=0.0, hi=10.0)
+    # applied every k steps with Δt the time since the last shift: the same displacement
+    # per unit time at 1/k of the sums' cost (docs/accuracy.md, particle shifting)
+    shifting_every: int = spec(3, "steps between particle shifts; each shifts with the "
+                               "time since the last one as Δt", lo=1, hi=10)
     # ∇·r below a flat surface of the lattice at h = 1.5 Δx (measured): 1.24, 1.82, then
     # 1.995 from the third layer on (2D); 2.00, 2.83, 3.002 (3D).  0.96 dim puts the first
     # two layers, whose supports the surface cuts, in the surface band: with DualSPHysics'

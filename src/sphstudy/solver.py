@@ -70,14 +70,15 @@ def correction_params(cfg: SolverConfig, *, h: float, c0: float) -> dict:
 
 def shifting_params(cfg: SolverConfig, *, h: float, spacing: float, dim: int) -> dict:
     """The ``shift_*`` block of :class:`~sphstudy.state.Params`: the coefficient A, the
-    free-surface threshold of ∇·r, 1/W(Δx) (m^dim) and the cap of |δr|, 0.1 h (m): a
-    particle moves at most a tenth of a smoothing length in one step."""
+    free-surface threshold of ∇·r, 1/W(Δx) (m^dim), the cap of |δr|, 0.1 h (m): a
+    particle moves at most a tenth of a smoothing length in one shift, and the steps
+    between shifts."""
     surface = cfg.shifting_surface
     if surface is None:
         surface = 0.96 * dim
     return {"shift_a": float(cfg.shifting), "shift_surface": float(surface),
             "shift_inv_wdx": 1.0 / float(wendland_c2(spacing, h, wendland_c2_alpha(h, dim))),
-            "shift_max": 0.1 * h}
+            "shift_max": 0.1 * h, "shift_every": int(cfg.shifting_every)}
 
 
 def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
@@ -144,7 +145,8 @@ class Simulation:
         b = self.boundary
         place_body_particles(b.pos, b.vel, b.acc, b.body, b.local, self.bodies)
         build_boundary_cells(b, self.grid)
-        evaluate_rates(self.fluid, b, self.grid, self.prm, self.scratch, True)
+        evaluate_rates(self.fluid, b, self.grid, self.prm, self.scratch, True,
+                       self.prm.shift_a > 0.0)
         if self.prm.loads:
             evaluate_loads(self.fluid, b, self.bodies, self.grid, self.prm)
             body_accelerations(self.bodies, self.prm.g)

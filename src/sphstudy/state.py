@@ -59,6 +59,7 @@ class Fluid(NamedTuple):
     shift_grad : (n, 2 dim + 1 + dim²) particle shifting's sums of the last evaluation
         (∇C 1/m, ∇·r 1, ∇ρ kg/m⁴, ∇v 1/s; ``numerics.shifting.shift_columns``); (0, …)
         when shifting is off.
+    shift_time : (1,) s, time since the last particle shift (the Δt of the next one).
     grad_rho : (n, dim) kg/m⁴ renormalised density gradient of the last evaluation, in
         cell order like ``packed`` (``numerics.corrections.density_gradient``); (0, dim)
         unless the correction is ``antuono``.
@@ -81,6 +82,7 @@ class Fluid(NamedTuple):
     rho_half: np.ndarray
     packed: np.ndarray
     shift_grad: np.ndarray
+    shift_time: np.ndarray
     grad_rho: np.ndarray
 
 
@@ -276,11 +278,13 @@ class Params(NamedTuple):
     correction_hydro: float
     # particle shifting (numerics/shifting.py): coefficient A of D = A h |v| Δt (0: off),
     # the position divergence below which a particle is in the free-surface region, the
-    # inverse kernel value 1/W(Δx) of the anti-clumping term (m^dim) and the cap on |δr| (m)
+    # inverse kernel value 1/W(Δx) of the anti-clumping term (m^dim), the cap on |δr| (m)
+    # and the steps between shifts
     shift_a: float
     shift_surface: float
     shift_inv_wdx: float
     shift_max: float
+    shift_every: int
     # the free-surface clamp (numerics/surface.py): the kernel support Σ V W below which
     # walls and bodies do not compress a fluid particle (0: off)
     surface_clamp: float
@@ -302,6 +306,7 @@ def empty_fluid(n: int, dim: int, *, shifting: bool = False,
                  vel_half=vec(), rho_half=sca(),
                  packed=np.zeros((n, 2 * dim + PACK_SCALARS)),
                  shift_grad=np.zeros((n if shifting else 0, 2 * dim + 1 + dim * dim)),
+                 shift_time=np.zeros(1),
                  grad_rho=np.zeros((n if density_gradient else 0, dim)))
 
 

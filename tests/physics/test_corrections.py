@@ -80,7 +80,8 @@ def test_hydrostatic_tank_with_correction(corr):
     # Rusanov without their hydrostatic correction drift the column by up to 25 %).
     # Shifting (D ∝ |v|, so a still tank hardly moves; the surface band and the walls keep
     # it so): δ-SPH + shifting (δ+-SPH) 0.86 % / 0.11 %; riemann + shifting 1.24 % /
-    # 0.21 % (riemann alone 0.91 % / 0.19 %) fails, as docs/accuracy.md says, and is left out
+    # 0.21 % (riemann alone 0.91 % / 0.19 %) fails, as docs/accuracy.md says, and is left out.
+    # Both the same to 0.02 points with a shift every 1, 2, 3 (the default) or 4 steps
     dx, H = 0.025, 1.0
     sim = simulation("hydrostatic", spacing=dx, **VARIANTS[corr])
     sim.advance_to(20.0 * np.sqrt(H / G))

@@ -29,7 +29,7 @@ def _linear_rates(corr: str, dim: int, hydro_off: bool = False):
     f.rho[:] = 1000.0 + f.pos @ grad
     f.vel[:] = 0.0
     prm = sim.prm._replace(correction_hydro=0.0) if hydro_off else sim.prm
-    evaluate_rates(f, sim.boundary, sim.grid, prm, sim.scratch, False)
+    evaluate_rates(f, sim.boundary, sim.grid, prm, sim.scratch, False, prm.shift_a > 0.0)
     surface = f.pos[:, -1] > f.pos[:, -1].max() - 2 * sim.h     # supports cut by the surface
     return sim, grad, surface
 

@@ -42,7 +42,7 @@ def lattice_shift(*, displace=None, shifting_surface=None):
 def shift_step(sim):
     """(δr, ρ, v after the shift) of the fluid's current state, the state left untouched."""
     f = sim.fluid
-    evaluate_rates(f, sim.boundary, sim.grid, sim.prm, sim.scratch, False)
+    evaluate_rates(f, sim.boundary, sim.grid, sim.prm, sim.scratch, False, True)
     shift = np.zeros_like(f.pos)
     shift_vectors(f.shift_grad, f.vel, DT, sim.prm, shift)
     pos, vel, rho = f.pos.copy(), f.vel.copy(), f.rho.copy()
@@ -119,3 +119,31 @@ def test_shifted_particles_carry_density_and_velocity_to_first_order():
     assert rho[i] - f.rho[i] == pytest.approx(expect_rho, rel=0.05)
     assert vel[i, 0] - f.vel[i, 0] == pytest.approx(shift[i, 1] * SHEAR, rel=0.05)
     assert vel[i, 1] - f.vel[i, 1] == pytest.approx(0.0, abs=1e-3 * abs(shift[i, 1] * SHEAR))
+
+
+def test_a_shift_every_k_steps_moves_by_the_time_since_the_last_one():
+    # shifting_every = 3: the first two steps only advance the clock, the third shifts with
+    # Δt = the three steps' sum, which for the same sums is exactly one shift of 3 dt
+    # (D ∝ Δt), so the displacement per unit time is that of a shift every step
+    from sphstudy.numerics.shifting import shift_due, shift_particles
+    sim = simulation("hydrostatic", spacing=DX, depth=H, width=1.0, shifting=2.0,
+                     shifting_every=3)
+    f = sim.fluid
+    i = centre_particle(sim)
+    f.vel[:, 0] = U + SHEAR * f.pos[:, 1]
+    f.vel[:, 1] = 0.0
+    f.pos[i] += DX * np.array([0.2, 0.0])
+    evaluate_rates(f, sim.boundary, sim.grid, sim.prm, sim.scratch, False, True)
+    expect = np.zeros_like(f.pos)
+    shift_vectors(f.shift_grad, f.vel, 0.5 * DT + 0.3 * DT + 0.2 * DT, sim.prm, expect)
+    pos0 = f.pos.copy()
+    assert [shift_due(sim.prm, step) for step in range(1, 7)] == [False, False, True] * 2
+    for dt, due in ((0.5 * DT, False), (0.3 * DT, False)):
+        shift_particles(f, sim.prm, sim.scratch, dt, due)
+        np.testing.assert_array_equal(f.pos, pos0)               # not due: nothing moves
+    shift_particles(f, sim.prm, sim.scratch, 0.2 * DT, True)
+    # to the rounding of positions of order 1 m (2.2e-16 m): the displaced particle's shift
+    # is about 1e-3 m, so its relative error is of order 1e-13, asserted 1e-9
+    assert abs(expect[i, 0]) > 1e-7
+    np.testing.assert_allclose(f.pos - pos0, expect, rtol=1e-9, atol=1e-15)
+    assert f.shift_time[0] == 0.0                                # the clock restarts

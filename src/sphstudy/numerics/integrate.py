@@ -24,7 +24,7 @@ from .corrections import density_gradient, density_gradient_2d, periodic_correct
 from .neighbors import build_cell_list, gather, gather_rows
 from .pairs import pack_fluid
 from .rates import fluid_rates_2d, fluid_rates_3d
-from .shifting import shift_particles
+from .shifting import shift_due, shift_particles
 from .walls import boundary_forces, wall_state
 
 
@@ -175,9 +175,10 @@ def build_boundary_cells(b, grid):
 
 
 @njit(cache=True)
-def evaluate_rates(f, b, grid, prm, scratch, reorder):
+def evaluate_rates(f, b, grid, prm, scratch, reorder, shift):
     """Neighbours → EOS and packing → wall state → (``antuono``: the renormalised density
-    gradient) → pair forces; fills f.acc, f.drho, f.mu."""
+    gradient) → pair forces; fills f.acc, f.drho, f.mu, and f.shift_grad if ``shift`` (a
+    particle shift follows this step)."""
     build_cell_list(f.pos, grid.lo, grid.inv_cell, grid.dims, grid.f_cell, grid.f_start,
                     grid.f_fill, grid.f_order, grid.sort_blocks)
     if reorder:
@@ -191,10 +192,10 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder):
         else:
             density_gradient(f.packed, grid, prm, f.grad_rho)
     if f.pos.shape[1] == 2:
-        fluid_rates_2d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
+        fluid_rates_2d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
                        f.support, f.wall_power, f.shift_grad, f.grad_rho)
     else:
-        fluid_rates_3d(f.packed, b.packed, grid, prm, f.acc, f.drho, f.mu, f.wall_sum,
+        fluid_rates_3d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
                        f.support, f.wall_power, f.shift_grad, f.grad_rho)
 
 
@@ -212,8 +213,8 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
     The step is: fluid predictor → body poses (if any move) → neighbours, EOS,
     walls, pair forces → body loads (every step for dynamic bodies, on the last
     step for recording) → fluid and body correctors → the correction's periodic step
-    (:func:`~.corrections.periodic_correction`) → particle shifting, if on
-    (:func:`~.shifting.shift_particles`) → checks.  The last step is
+    (:func:`~.corrections.periodic_correction`) → particle shifting, if on and due
+    (:func:`~.shifting.shift_due`, :func:`~.shifting.shift_particles`) → checks.  The last step is
     shortened to land on t_end, so samples are taken at exact times (no
     interpolation).  Returns (t, steps, status, dt).
     """
@@ -235,7 +236,8 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             place_body_particles(b.pos, b.vel, b.acc, b.body, b.local, bd)
             build_boundary_cells(b, grid)
         reorder = (step0 + steps) % prm.reorder_every == 0
-        evaluate_rates(f, b, grid, prm, scratch, reorder)
+        due = shift_due(prm, step0 + steps + 1)
+        evaluate_rates(f, b, grid, prm, scratch, reorder, due)
         if prm.dynamic or (prm.loads and last):
             evaluate_loads(f, b, bd, grid, prm)
         n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw = correct(
@@ -245,7 +247,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
         periodic_correction(f, b, grid, prm, scratch, step0 + steps + 1)
-        shift_particles(f, prm, scratch, dt)
+        shift_particles(f, prm, scratch, dt, due)
         t = t_end if last else t + dt
         steps += 1
         status = step_status(n_bad, n_band, n_out, n_in, n_fast, ek,

@@ -32,7 +32,7 @@ N2, N3 = 4 + PACK_NORMAL, 6 + PACK_NORMAL
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims, alpha,
-                 prm, wall_pass, sg, i, gd, k):
+                 prm, wall_pass, shift, sg, i, gd, k):
     """Σ over the neighbours of a point among one packed particle set (2D).
 
     ``window`` is the point's :func:`~.neighbors.cell_window`.  Returns (ax, az, dρ, μmax,
@@ -40,8 +40,9 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     the penetration check; a_ij · v_j: the power per unit fluid mass of the wall
     particles' forces, zero for fixed walls) are only formed when ``wall_pass``, except
     Σ V_j W_ij, which the fluid pass forms too when the free-surface clamp is on
-    (``prm.surface_clamp``: the particle's kernel support, :mod:`.surface`).  With
-    shifting on, particle i's shifting sums go to row i of ``sg`` (``Fluid.shift_grad``):
+    (``prm.surface_clamp``: the particle's kernel support, :mod:`.surface`).  If
+    ``shift`` (a shift is due after this step), particle i's shifting sums go to row i of
+    ``sg`` (``Fluid.shift_grad``):
     written by the fluid pass, the wall pass adds its ∇C and ∇·r.  With ``antuono``,
     ``gd`` holds the renormalised density gradients in cell order (the point's own at row
     ``k``, :func:`~.corrections.density_gradient`).
@@ -50,7 +51,6 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
-    shift = prm.shift_a > 0.0
     support = prm.surface_clamp > 0.0
     un = 0.0
     sc0 = sc1 = dvr = q0 = q1 = g00 = g01 = g10 = g11 = 0.0
@@ -133,7 +133,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims,
-                 alpha, prm, wall_pass, sg, i, gd, k):
+                 alpha, prm, wall_pass, shift, sg, i, gd, k):
     """Σ over the neighbours of a point among one packed particle set (3D).
 
     Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) and fills the shifting sums
@@ -143,7 +143,6 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
-    shift = prm.shift_a > 0.0
     support = prm.surface_clamp > 0.0
     un = 0.0
     sc0 = sc1 = sc2 = dvr = q0 = q1 = q2 = 0.0
@@ -248,15 +247,16 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wall_power,
-                   shift_grad, grad_rho):
+def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
+                   wall_power, shift_grad, grad_rho):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
     wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check), support =
     Σ_j V_j W_ij over the fluid neighbours (0 unless the free-surface clamp is on: then the
     walls compress a particle only in full support, :mod:`.surface`) and
     wall_power = Σ_b a_ib · v_b (W/kg), the power of the moving walls' forces on the
-    particle per unit mass (energy check), and with shifting on the particle's
-    shifting sums into shift_grad (:func:`~.shifting.shift_columns`).  grad_rho: the
+    particle per unit mass (energy check), and, if ``shift`` (a shift is due after this
+    step, :func:`~.shifting.shift_due`), the particle's shifting sums into shift_grad
+    (:func:`~.shifting.shift_columns`).  grad_rho: the
     renormalised density gradients in cell order, read by ``antuono`` only.
 
     fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
@@ -277,12 +277,12 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wa
         window = cell_window(xi, zi, 0.0, 2, grid.lo, grid.inv_cell, dims, rc)
         ax, az, dr, mu, vf, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
                                             grid.f_start, window, rc, dims, prm.alpha, prm,
-                                            False, shift_grad, i, grad_rho, k)
+                                            False, shift, shift_grad, i, grad_rho, k)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
         bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
                                                 grid.b_start, window, rc, dims,
-                                                prm.alpha_wall, prm, True, shift_grad, i,
-                                                grad_rho, k)
+                                                prm.alpha_wall, prm, True, shift,
+                                                shift_grad, i, grad_rho, k)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
         drho[i] = dr + wall_compression(bdr, vf + vw, prm)
@@ -293,8 +293,8 @@ def fluid_rates_2d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wa
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wall_power,
-                   shift_grad, grad_rho):
+def fluid_rates_3d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
+                   wall_power, shift_grad, grad_rho):
     """As :func:`fluid_rates_2d` in 3D."""
     dims = grid.dims
     rc = grid.reach
@@ -312,13 +312,13 @@ def fluid_rates_3d(fpk, bpk, grid, prm, acc, drho, mu_out, wall_sum, support, wa
         window = cell_window(xi, yi, zi, 3, grid.lo, grid.inv_cell, dims, rc)
         ax, ay, az, dr, mu, vf, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i,
                                                 fpk, grid.f_start, window, rc, dims,
-                                                prm.alpha, prm, False, shift_grad, i,
+                                                prm.alpha, prm, False, shift, shift_grad, i,
                                                 grad_rho, k)
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
         bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
                                                     cs_i, bpk, grid.b_start, window, rc, dims,
-                                                    prm.alpha_wall, prm, True, shift_grad, i,
-                                                grad_rho, k)
+                                                    prm.alpha_wall, prm, True, shift,
+                                                shift_grad, i, grad_rho, k)
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g

@@ -23,6 +23,12 @@ The sums run inside the rates' pair loop (:mod:`.rates`, :func:`shift_pair`), ov
 same pairs and at the same evaluation state, so shifting adds no neighbour pass; they
 are kept per particle in ``Fluid.shift_grad`` (columns: ∇C, ∇·r, ∇ρ, ∇v row by row, see
 :func:`shift_columns`) and applied after the step's corrector (:func:`shift_particles`).
+
+The shift is applied every ``prm.shift_every`` steps (:func:`shift_due`), with Δt the time
+since the last shift (``Fluid.shift_time``), so the displacement per unit time is that of
+a shift every step.  Shifting acts on the advective time scale (|v| Δt ≲ 0.03 h per
+acoustic step), so applying it every few acoustic steps is an operator splitting of the
+same diffusion, and the pair loop forms the sums only on the steps that use them.
 """
 
 import math
@@ -125,14 +131,26 @@ def apply_shift(pos, vel, rho, mass, sg, shift):
         rho[i] += drho
 
 
+@njit(cache=True, inline="always")
+def shift_due(prm, step):
+    """True if particle shifting is on and due after step number ``step`` (from 1)."""
+    return prm.shift_a > 0.0 and step % prm.shift_every == 0
+
+
 @njit(cache=True)
-def shift_particles(f, prm, scratch, dt):
+def shift_particles(f, prm, scratch, dt, due):
     """Particle shifting after a step of ``dt`` (s); nothing if ``prm.shift_a`` is 0.
 
-    Uses the sums of the step's evaluation (``f.shift_grad``; the positions have not moved
-    since) and ``scratch.vec`` for δr.
+    Adds ``dt`` to the time since the last shift (``f.shift_time``); if ``due``
+    (:func:`shift_due`) shifts with that time as Δt, from the sums of the step's
+    evaluation (``f.shift_grad``; the positions have not moved since), using
+    ``scratch.vec`` for δr, and restarts the clock.
     """
     if prm.shift_a <= 0.0:
         return
-    shift_vectors(f.shift_grad, f.vel, dt, prm, scratch.vec)
+    f.shift_time[0] += dt
+    if not due:
+        return
+    shift_vectors(f.shift_grad, f.vel, f.shift_time[0], prm, scratch.vec)
     apply_shift(f.pos, f.vel, f.rho, f.mass, f.shift_grad, scratch.vec)
+    f.shift_time[0] = 0.0
