@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sphstudy.numerics.integrate import evaluate_rates
-from sphstudy.numerics.shifting import apply_shift, shift_vectors
+from sphstudy.numerics.shifting import apply_shift, shift_due, shift_particles, shift_vectors
 
 from .helpers import simulation
 
@@ -125,7 +125,6 @@ def test_a_shift_every_k_steps_moves_by_the_time_since_the_last_one():
     # shifting_every = 3: the first two steps only advance the clock, the third shifts with
     # Δt = the three steps' sum, which for the same sums is exactly one shift of 3 dt
     # (D ∝ Δt), so the displacement per unit time is that of a shift every step
-    from sphstudy.numerics.shifting import shift_due, shift_particles
     sim = simulation("hydrostatic", spacing=DX, depth=H, width=1.0, shifting=2.0,
                      shifting_every=3)
     f = sim.fluid
