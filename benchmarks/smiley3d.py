@@ -56,9 +56,11 @@ def _peaks(ds, gauge: str) -> dict:
 def one(spacing: float) -> dict:
     row = {"spacing_m": spacing}
     t0 = time.perf_counter()
+    # the whole tank: the active window (ditching3d's default) was checked at the SMAES
+    # numbers only, and the recorded results were made without it
     ds3 = sphstudy.run("ditching3d", spacing=spacing, plate_width=WIDTH, gauges=(0.4,),
                        contact_area=math.pi * 0.00635 ** 2, ratios=RATIOS, progress=False,
-                       **PLATE)
+                       window_ahead=0.0, **PLATE)
     row["3d"] = {"n_fluid": int(ds3.attrs["n_fluid"]), "n_wall": int(ds3.attrs["n_wall"]),
                  "steps": int(ds3.attrs["steps"]), "end_time_s": float(ds3.time[-1]),
                  "wall_s": time.perf_counter() - t0, **_peaks(ds3, "xi0.40")}

@@ -109,6 +109,10 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         dom_hi=np.array(scene.domain_hi, dtype=np.float64),
         reorder_every=int(cfg.reorder_every), surface_clamp=float(cfg.surface_clamp),
         riemann_walls=int(bool(cfg.riemann_walls)),
+        window_body=-1 if scene.window is None else int(scene.window.body),
+        window_behind=0.0 if scene.window is None else float(scene.window.behind),
+        window_ahead=0.0 if scene.window is None else float(scene.window.ahead),
+        window_speed=0.0 if scene.window is None else float(scene.window.speed),
         **correction_params(cfg, h=h, c0=c0),
         **shifting_params(cfg, h=h, spacing=scene.spacing, dim=scene.dimension))
 

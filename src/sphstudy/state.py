@@ -63,6 +63,9 @@ class Fluid(NamedTuple):
     grad_rho : (n, dim) kg/m⁴ renormalised density gradient of the last evaluation, in
         cell order like ``packed`` (``numerics.corrections.density_gradient``); (0, dim)
         unless the correction is ``antuono``.
+    active : (n,) int64, 1 where the particle is integrated this step, 0 where it is frozen
+        outside the active window (``numerics.window``); all 1 without a window.
+    window : (2,) m, the x-range [lo, hi] of the active window this step (±inf without).
     """
 
     pos: np.ndarray
@@ -84,6 +87,8 @@ class Fluid(NamedTuple):
     shift_grad: np.ndarray
     shift_time: np.ndarray
     grad_rho: np.ndarray
+    active: np.ndarray
+    window: np.ndarray
 
 
 class Boundary(NamedTuple):
@@ -291,6 +296,13 @@ class Params(NamedTuple):
     # riemann: 1 if wall pairs pass through the limited Riemann interface too, posed along
     # the wall's normal (numerics/corrections.py, pair_dissipation), else 0
     riemann_walls: int
+    # the active window (numerics/window.py): fluid whose x lies outside [X_k + behind,
+    # X_k + ahead + speed t] about the reference point X_k of body ``window_body`` is frozen
+    # for the step (−1: no window, every particle is integrated); offsets in m, speed m/s
+    window_body: int
+    window_behind: float
+    window_ahead: float
+    window_speed: float
 
 
 def empty_fluid(n: int, dim: int, *, shifting: bool = False,
@@ -307,7 +319,8 @@ def empty_fluid(n: int, dim: int, *, shifting: bool = False,
                  packed=np.zeros((n, 2 * dim + PACK_SCALARS)),
                  shift_grad=np.zeros((n if shifting else 0, 2 * dim + 1 + dim * dim)),
                  shift_time=np.zeros(1),
-                 grad_rho=np.zeros((n if density_gradient else 0, dim)))
+                 grad_rho=np.zeros((n if density_gradient else 0, dim)),
+                 active=np.ones(n, np.int64), window=np.array([-np.inf, np.inf]))
 
 
 def empty_boundary(nb: int, dim: int) -> Boundary:

@@ -46,7 +46,7 @@ def shift_step(sim):
     shift = np.zeros_like(f.pos)
     shift_vectors(f.shift_grad, f.vel, DT, sim.prm, shift)
     pos, vel, rho = f.pos.copy(), f.vel.copy(), f.rho.copy()
-    apply_shift(pos, vel, rho, f.mass, f.shift_grad, shift)
+    apply_shift(pos, vel, rho, f.mass, f.shift_grad, shift, f.active)
     np.testing.assert_allclose(pos - f.pos, shift, rtol=1e-6, atol=1e-15)
     return shift, rho, vel
 

@@ -302,7 +302,7 @@ def density_gradient_2d(fpk, grid, prm, out):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, out_rho):
+def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, active, out_rho):
     """Shepard density re-initialisation (paper eq. 3), kg/m³:
 
     ρ̃_i = Σ_j m_j W_ij / Σ_j (m_j / ρ_j) W_ij over fluid particles j (self included)
@@ -310,12 +310,16 @@ def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, out_rho):
     does not cut the support.  Particles whose support is cut by the free surface
     (Σ_j V_j W_ij < 0.95, against ≈ 1 inside) keep their density: there the
     normalised average of a density gradient would shift towards the interior.
-    out_rho is indexed by particle; the cell lists must match the positions.
+    Frozen particles (``active`` 0, :mod:`.window`) keep theirs too.  out_rho is indexed
+    by particle; the cell lists must match the positions.
     """
     dim = pos.shape[1]
     support2 = 4.0 * prm.h * prm.h
     for k in prange(pos.shape[0]):
         i = grid.f_order[k]
+        if active[i] == 0:
+            out_rho[i] = rho[i]
+            continue
         x2 = pos[i, 2] if dim == 3 else 0.0
         cx, y_lo, y_hi, z_lo, z_hi = cell_window(pos[i, 0], pos[i, 1], x2, dim, grid.lo,
                                                  grid.inv_cell, grid.dims, grid.reach)
@@ -354,5 +358,6 @@ def periodic_correction(f, b, grid, prm, scratch, step):
     """Apply the correction's periodic re-initialisation after step number ``step``
     (counted from 1): Shepard every ``prm.correction_every`` steps, nothing otherwise."""
     if prm.correction == CORRECTION_SHEPARD and step % prm.correction_every == 0:
-        shepard_density(f.pos, f.rho, f.mass, b.pos, b.rho, b.vol, grid, prm, scratch.sca)
+        shepard_density(f.pos, f.rho, f.mass, b.pos, b.rho, b.vol, grid, prm, f.active,
+                        scratch.sca)
         f.rho[:] = scratch.sca

@@ -26,6 +26,7 @@ from .pairs import pack_fluid
 from .rates import fluid_rates_2d, fluid_rates_3d
 from .shifting import shift_due, shift_particles
 from .walls import boundary_forces, wall_state
+from .window import update_window
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -44,14 +45,17 @@ def stable_time_step(f, prm):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def predict(pos, vel, vel_half, acc, rho, rho_half, drho, dt):
+def predict(pos, vel, vel_half, acc, rho, rho_half, drho, active, dt):
     """Half kick and drift; leaves the predicted (vⁿ + Δt aⁿ, ρⁿ + Δt Dⁿ) in vel, rho.
 
-    The fluid arrays are passed one by one: numba's prange can lose writes made
-    through arrays taken out of a NamedTuple.
+    Frozen particles (``active`` 0, :mod:`.window`) are left as they are.  The fluid
+    arrays are passed one by one: numba's prange can lose writes made through arrays
+    taken out of a NamedTuple.
     """
     dim = pos.shape[1]
     for i in prange(pos.shape[0]):
+        if active[i] == 0:
+            continue
         for d in range(dim):
             vh = vel[i, d] + 0.5 * dt * acc[i, d]
             vel_half[i, d] = vh
@@ -110,8 +114,8 @@ def _correct_particle(i, pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass,
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wall_power, dt,
-            prm):
+def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wall_power,
+            active, dt, prm):
     """Second half kick and checks (arrays of the fluid bundle passed one by one).
 
     A particle that leaves the domain above prm.spray_z (spray off an impact)
@@ -122,6 +126,7 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wa
     the fluid's energies after the step (J, J/m in 2D): kinetic Σ ½ m v²,
     potential Σ m g z, elastic Σ m e(ρ), and the power of the moving walls on it
     Σ m wall_power (W).  The sums are parallel reductions, used only for the checks.
+    Frozen particles (``active`` 0) keep their state and count only in the energies.
     """
     n_bad = 0
     n_band = 0
@@ -133,9 +138,15 @@ def correct(pos, vel, vel_half, acc, rho_arr, rho_half, drho, mass, wall_sum, wa
     ee = 0.0
     pw = 0.0
     for i in prange(pos.shape[0]):
-        bad, band, out, inside, fast, v2 = _correct_particle(i, pos, vel, vel_half, acc,
-                                                             rho_arr, rho_half, drho, mass,
-                                                             wall_sum, dt, prm)
+        if active[i] == 0:
+            bad = band = out = inside = fast = 0
+            v2 = 0.0
+            for d in range(pos.shape[1]):
+                v2 += vel[i, d] * vel[i, d]
+        else:
+            bad, band, out, inside, fast, v2 = _correct_particle(i, pos, vel, vel_half, acc,
+                                                                 rho_arr, rho_half, drho,
+                                                                 mass, wall_sum, dt, prm)
         n_bad += bad
         n_band += band
         n_out += out
@@ -163,6 +174,7 @@ def reorder_fluid(f, grid, scratch):
     gather(f.drho, order, scratch.sca)
     gather(f.mass, order, scratch.sca)
     gather(f.ids, order, scratch.idx)
+    gather(f.active, order, scratch.idx)
     for k in range(order.shape[0]):
         order[k] = k
 
@@ -184,8 +196,8 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder, shift):
     if reorder:
         reorder_fluid(f, grid, scratch)
     pack_fluid(f.pos, f.vel, f.rho, f.mass, grid.f_order, prm, f.p, f.cs, f.packed)
-    wall_state(b.pos, b.vel, b.acc, b.vol, grid.b_order, f.packed, grid, prm, b.p, b.rho,
-               b.wet, b.packed)
+    wall_state(b.pos, b.vel, b.acc, b.vol, grid.b_order, f.packed, grid, prm, f.window, b.p,
+               b.rho, b.wet, b.packed)
     if prm.correction == CORRECTION_ANTUONO:
         if f.pos.shape[1] == 2:
             density_gradient_2d(f.packed, grid, prm, f.grad_rho)
@@ -193,10 +205,10 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder, shift):
             density_gradient(f.packed, grid, prm, f.grad_rho)
     if f.pos.shape[1] == 2:
         fluid_rates_2d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
-                       f.support, f.wall_power, f.shift_grad, f.grad_rho)
+                       f.support, f.wall_power, f.shift_grad, f.grad_rho, f.active)
     else:
         fluid_rates_3d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
-                       f.support, f.wall_power, f.shift_grad, f.grad_rho)
+                       f.support, f.wall_power, f.shift_grad, f.grad_rho, f.active)
 
 
 @njit(cache=True)
@@ -210,7 +222,8 @@ def evaluate_loads(f, b, bd, grid, prm):
 def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
     """Integrate from time t to exactly t_end (s) or for max_steps steps.
 
-    The step is: fluid predictor → body poses (if any move) → neighbours, EOS,
+    The step is: the active window (:func:`~.window.update_window`) → fluid predictor →
+    body poses (if any move) → neighbours, EOS,
     walls, pair forces → body loads (every step for dynamic bodies, on the last
     step for recording) → fluid and body correctors → the correction's periodic step
     (:func:`~.corrections.periodic_correction`) → particle shifting, if on and due
@@ -222,6 +235,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
     status = STATUS_OK
     dt = 0.0
     while t < t_end and steps < max_steps:
+        update_window(f, bd, prm, t)
         dt = stable_time_step(f, prm)
         if not (dt >= prm.dt_floor):
             status = STATUS_DT_COLLAPSE
@@ -230,7 +244,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
         if t + 1.0001 * dt >= t_end:
             dt = t_end - t
             last = True
-        predict(f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half, f.drho, dt)
+        predict(f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half, f.drho, f.active, dt)
         if prm.moving:
             predict_bodies(bd, dt, t + dt)
             place_body_particles(b.pos, b.vel, b.acc, b.body, b.local, bd)
@@ -242,7 +256,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             evaluate_loads(f, b, bd, grid, prm)
         n_bad, n_band, n_out, n_in, n_fast, ek, ep, ee, pw = correct(
             f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half, f.drho, f.mass, f.wall_sum,
-            f.wall_power, dt, prm)
+            f.wall_power, f.active, dt, prm)
         bd.work_in[0] += pw * dt
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)

@@ -246,9 +246,21 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
     return ax, ay, az, dr, mumax, vw, pw
 
 
+@njit(cache=True, inline="always")
+def _freeze(i, acc, drho, mu_out, wall_sum, support, wall_power):
+    """Zero rates of frozen particle i (no gravity either: it does not move)."""
+    for d in range(acc.shape[1]):
+        acc[i, d] = 0.0
+    drho[i] = 0.0
+    mu_out[i] = 0.0
+    wall_sum[i] = 0.0
+    support[i] = 0.0
+    wall_power[i] = 0.0
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
-                   wall_power, shift_grad, grad_rho):
+                   wall_power, shift_grad, grad_rho, active):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
     wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check), support =
     Σ_j V_j W_ij over the fluid neighbours (0 unless the free-surface clamp is on: then the
@@ -257,7 +269,8 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
     particle per unit mass (energy check), and, if ``shift`` (a shift is due after this
     step, :func:`~.shifting.shift_due`), the particle's shifting sums into shift_grad
     (:func:`~.shifting.shift_columns`).  grad_rho: the
-    renormalised density gradients in cell order, read by ``antuono`` only.
+    renormalised density gradients in cell order, read by ``antuono`` only.  A frozen
+    particle (``active`` 0, :mod:`.window`) gets zero rates; it is still a neighbour.
 
     fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
     particle (grid.f_order) and passed separately: numba's prange does not
@@ -267,6 +280,9 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
     rc = grid.reach
     for k in prange(fpk.shape[0]):
         i = grid.f_order[k]
+        if active[i] == 0:
+            _freeze(i, acc, drho, mu_out, wall_sum, support, wall_power)
+            continue
         xi = fpk[k, 0]
         zi = fpk[k, 1]
         vxi = fpk[k, 2]
@@ -294,12 +310,15 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def fluid_rates_3d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
-                   wall_power, shift_grad, grad_rho):
+                   wall_power, shift_grad, grad_rho, active):
     """As :func:`fluid_rates_2d` in 3D."""
     dims = grid.dims
     rc = grid.reach
     for k in prange(fpk.shape[0]):
         i = grid.f_order[k]
+        if active[i] == 0:
+            _freeze(i, acc, drho, mu_out, wall_sum, support, wall_power)
+            continue
         xi = fpk[k, 0]
         yi = fpk[k, 1]
         zi = fpk[k, 2]

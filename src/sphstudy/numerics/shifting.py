@@ -111,12 +111,13 @@ def shift_vectors(sg, vel, dt, prm, out_shift):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def apply_shift(pos, vel, rho, mass, sg, shift):
-    """pos += δr, and ρ, v carried to the shifted position to first order (live particles)."""
+def apply_shift(pos, vel, rho, mass, sg, shift, active):
+    """pos += δr, and ρ, v carried to the shifted position to first order (live particles;
+    not retired ones, mass 0, nor frozen ones, ``active`` 0, :mod:`.window`)."""
     dim = pos.shape[1]
     _, _, irho, ivel = shift_columns(dim)
     for i in prange(pos.shape[0]):
-        if mass[i] == 0.0:
+        if mass[i] == 0.0 or active[i] == 0:
             continue
         drho = 0.0
         for b in range(dim):
@@ -152,5 +153,5 @@ def shift_particles(f, prm, scratch, dt, due):
     if not due:
         return
     shift_vectors(f.shift_grad, f.vel, f.shift_time[0], prm, scratch.vec)
-    apply_shift(f.pos, f.vel, f.rho, f.mass, f.shift_grad, scratch.vec)
+    apply_shift(f.pos, f.vel, f.rho, f.mass, f.shift_grad, scratch.vec, f.active)
     f.shift_time[0] = 0.0

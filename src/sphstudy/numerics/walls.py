@@ -73,20 +73,45 @@ def _wall_sums(x, fpk, grid, prm):
     return sw, spw, s0, s1, s2
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _pack_wall(kb, w, bpos, bvel, bvol, p, rho, bpk, prm):
+    """Row kb of the packed walls from wall particle w's state p (Pa), ρ (kg/m³)."""
+    dim = bpos.shape[1]
+    _, c = tait_pressure(rho, prm)
+    for d in range(dim):
+        bpk[kb, d] = bpos[w, d]
+        bpk[kb, dim + d] = bvel[w, d]
+    bpk[kb, 2 * dim + PACK_RHO] = rho
+    bpk[kb, 2 * dim + PACK_PR] = p / (rho * rho)
+    bpk[kb, 2 * dim + PACK_C] = c
+    bpk[kb, 2 * dim + PACK_M] = rho * bvol[w]
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
-def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, out_p, out_rho, out_wet, bpk):
+def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, out_rho, out_wet,
+               bpk):
     """Adami et al. (2012) eq. 27 wall pressure p_w (Pa) and ρ_w (kg/m³), then packed wall rows.
 
     A wall particle with no fluid in its support gets p_w = p0, ρ_w = ρ0; p_w is
     floored at prm.p_wall_min (walls carry no tension).  With ``prm.riemann_walls`` the
     row also carries the wall's normal towards the fluid (module docstring).  Loops over walls in cell order: out_p,
     out_rho and out_wet (1 where fluid is within 2h, else 0) are indexed by particle, bpk
-    by sorted index.
+    by sorted index.  Only walls within 2h of the active window's x-range ``window`` (m,
+    :mod:`.window`) are updated: the others, seen by frozen fluid alone, keep their last
+    p_w, ρ_w and wet mark and are packed with a zero normal.
     """
     dim = bpos.shape[1]
     inorm = 2 * dim + PACK_NORMAL
+    lo = window[0] - 2.0 * prm.h
+    hi = window[1] + 2.0 * prm.h
     for kb in prange(b_order.shape[0]):
         w = b_order[kb]
+        if bpos[w, 0] < lo or bpos[w, 0] > hi:
+            _pack_wall(kb, w, bpos, bvel, bvol, out_p[w], out_rho[w], bpk, prm)
+            if prm.riemann_walls:
+                for d in range(dim):
+                    bpk[kb, inorm + d] = 0.0
+            continue
         sw, spw, s0, s1, s2 = _wall_sums(bpos[w], fpk, grid, prm)
         if sw > 0.0:
             # (g − a_w)·Σ ρ r W with g = (0, …, −g)
@@ -98,17 +123,10 @@ def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, out_p, out_rho, 
         else:
             p = prm.p0
         rho = tait_density(p, prm)
-        _, c = tait_pressure(rho, prm)
         out_p[w] = p
         out_rho[w] = rho
         out_wet[w] = 1.0 if sw > 0.0 else 0.0
-        for d in range(dim):
-            bpk[kb, d] = bpos[w, d]
-            bpk[kb, dim + d] = bvel[w, d]
-        bpk[kb, 2 * dim + PACK_RHO] = rho
-        bpk[kb, 2 * dim + PACK_PR] = p / (rho * rho)
-        bpk[kb, 2 * dim + PACK_C] = c
-        bpk[kb, 2 * dim + PACK_M] = rho * bvol[w]
+        _pack_wall(kb, w, bpos, bvel, bvol, p, rho, bpk, prm)
         if prm.riemann_walls:
             s_norm = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
             inv = -1.0 / s_norm if s_norm > 0.0 else 0.0

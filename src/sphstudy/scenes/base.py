@@ -120,6 +120,21 @@ class SegmentSpec:
 
 
 @dataclass(frozen=True, kw_only=True)
+class WindowSpec:
+    """An active window moving with body ``body`` (:mod:`sphstudy.numerics.window`).
+
+    Fluid whose x lies outside [X + behind, X + ahead + speed t] (m, offsets from the
+    body's reference point X along x; speed m/s, the front's own speed relative to the
+    body; t s) is frozen for the step: not integrated, still a neighbour.
+    """
+
+    body: int
+    behind: float
+    ahead: float
+    speed: float = 0.0
+
+
+@dataclass(frozen=True, kw_only=True)
 class SceneDescription:
     """Particles, walls, bodies, gauges and run defaults of one scene (SI units).
 
@@ -131,7 +146,8 @@ class SceneDescription:
     speed, m/s (sets c0).  end_time : s; sample_rate : Hz.  ratios : gauge
     size ratios Π = h_g / h evaluated for every gauge.  spray_z : m; a fluid
     particle leaving the domain above this height is retired as spray (mass 0),
-    anywhere else it stops the run (default: never retired).
+    anywhere else it stops the run (default: never retired).  window : an active window
+    (:class:`WindowSpec`) outside which the fluid is frozen; None: all fluid is integrated.
     """
 
     name: str
@@ -151,6 +167,7 @@ class SceneDescription:
     segments: tuple = ()
     ratios: tuple = (1.0, 2.0)
     spray_z: float = float("inf")
+    window: WindowSpec | None = None
 
     @property
     def n_fluid(self) -> int:

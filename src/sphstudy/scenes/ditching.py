@@ -9,7 +9,8 @@ import numpy as np
 
 from ..fields import ConfigError, spec
 from ..geometry import lattice_block, wall_layers
-from .base import BodySpec, Motion, Scene, SceneDescription, SolverSettings, frozen_array
+from .base import (BodySpec, Motion, Scene, SceneDescription, SolverSettings, WindowSpec,
+                   frozen_array)
 from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom,
                     plate_particles, spray_root_speed, submersion_time, surface_gauges,
                     surface_segments, tank)
@@ -20,7 +21,10 @@ class DitchingParams:
     """Parameters of the ``ditching3d`` scene (defaults: the paper's SMAES load case).
 
     The scene recommends ``plate.PLATE_SOLVER_DEFAULTS`` (correction ``riemann``, α = 0.1,
-    no tension, slip walls; the reasons are given there).
+    no tension, slip walls; the reasons are given there).  The active window (water
+    frozen 1.25 L ahead of the spray root and 0.5 L behind the trailing edge) changes the
+    gauge, panel and force histories by at most 0.24 % of their peaks against the whole
+    tank at Δx = 20 mm and halves the run time (docs/accuracy.md, "The active window").
     """
 
     pitch: float = spec(10.0, "pitch angle α, leading edge up (kept constant)", "deg",
@@ -48,6 +52,14 @@ class DitchingParams:
                               hi=10.0)
     end_margin: float = spec(0.5, "run past the geometric wetting of the foremost gauge by "
                              "this fraction", lo=0.0, hi=10.0)
+    window_ahead: float = spec(1.25, "active window: water farther than this ahead of the "
+                               "spray root (the calm level's geometric intersection with "
+                               "the plate), over L, is frozen until the root comes within "
+                               "it (0: no window, the whole tank is computed)",
+                               lo=0.0, hi=10.0)
+    window_behind: float = spec(0.5, "active window: water farther than this behind the "
+                                "trailing edge, over L, is frozen once the plate has left "
+                                "it (with window_ahead > 0)", lo=0.0, hi=10.0)
 
 
 def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescription:
@@ -92,7 +104,9 @@ def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescriptio
         wall_pos=frozen_array(walls), domain_lo=frozen_array(lo - pad),
         domain_hi=frozen_array([hi[0] + pad, hi[1] + pad, top]),
         u_max=spray_root_speed(p.vx, p.vz, p.pitch), end_time=end, sample_rate=20000.0,
-        bodies=(body,), gauges=gauges, segments=segments, ratios=tuple(p.ratios), spray_z=0.0)
+        bodies=(body,), gauges=gauges, segments=segments, ratios=tuple(p.ratios), spray_z=0.0,
+        window=(WindowSpec(body=0, behind=-p.window_behind * L, ahead=p.window_ahead * L,
+                           speed=p.vz / math.tan(pitch)) if p.window_ahead > 0.0 else None))
 
 
 class Ditching(Scene):
