@@ -80,8 +80,11 @@ def test_flat_plate_geometry_motion_and_panels():
     # every lower-surface particle lies Δx/2 above the face z = 0 of the body frame
     assert body.local[:, 1].min() == pytest.approx(0.5 * sc.spacing)
     assert "xi0.40" in [g.name for g in sc.gauges]
-    for seg in sc.segments:                 # panels narrower than Δx keep one column
-        assert seg.members.size > 0 and seg.area == pytest.approx(sc.spacing)
+    for seg in sc.segments:
+        # panels narrower than Δx keep the nearest column; at b/s = 20 every gauge lies
+        # midway between two columns (ξ b = k Δx, the columns at (k ± ½) Δx), so both
+        # are nearest and the panel is centred on the gauge, two columns wide
+        assert seg.members.size > 0 and seg.area == pytest.approx(2 * sc.spacing)
     # c0 from the spray-root speed U + V / tan α, not from the plate speed
     assert sc.u_max == pytest.approx(13.35 + 1.77 / np.tan(np.radians(6.0)))
     # ends past geometric submersion: the leading edge has reached the calm level
@@ -109,6 +112,26 @@ def test_ditching_half_model_and_contact_panel():
     assert seg.area == pytest.approx(0.02 ** 2) and seg.members.size == 3
     np.testing.assert_allclose(sc.gauges[0].position, [0.25, 0.0, 0.0])
     assert sc.u_max == pytest.approx(50.0 + 1.5 / np.tan(np.radians(10.0)))
+
+
+@pytest.mark.parametrize("name,overrides", [
+    ("flat_plate2d", {"b_over_s": 10}), ("flat_plate2d", {"b_over_s": 25}),
+    ("flat_plate2d", {"b_over_s": 35}), ("flat_plate2d", {"b_over_s": 75}),
+    ("ditching3d", {"spacing": 0.025}), ("ditching3d", {"spacing": 0.017}),
+    ("ditching3d", {"spacing": 0.015})])
+def test_contact_panel_area_is_the_footprint_of_its_member_columns(name, overrides):
+    # p_contact is the members' force over this area, so a column counted twice or not at
+    # all scales the panel's pressure by 2 or ½.  These spacings put the columns at
+    # (k + ½) Δx, where rounding to integers merged neighbouring columns
+    cfg = make_run_config(name, overrides)
+    sc = build_scene(name, cfg.params, cfg.solver)
+    local = np.asarray(sc.bodies[0].local)
+    for seg in sc.segments:
+        members = local[np.asarray(seg.members)]
+        columns = {tuple(np.round(m[:-1], 9)) for m in members}
+        assert seg.area == pytest.approx(len(columns) * sc.spacing ** (sc.dimension - 1))
+        # every layer of each column is a member
+        assert members.shape[0] == len(columns) * np.unique(np.round(members[:, -1], 9)).size
 
 
 @pytest.mark.parametrize("name,overrides", [

@@ -90,7 +90,10 @@ def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
             dist = np.abs(local[:, axis] - g.position[axis])
             reach = max(0.5 * edge * (1.0 - 1e-9), dist[near_face].min() * (1.0 + 1e-9))
             inside &= dist <= reach
-        columns = np.unique(np.round(local[inside, :-1] / spacing), axis=0).shape[0]
+        # distinct columns: the lattice puts them at (k + ½) Δx, so their positions in
+        # units of Δx are rounded to 1e-6, not to integers (round-half-even would merge
+        # the columns at 9.5 and 10.5 into one and double the panel's pressure)
+        columns = np.unique(np.round(local[inside, :-1] / spacing, 6), axis=0).shape[0]
         out.append(SegmentSpec(name=g.name, body=0, members=frozen_array(np.flatnonzero(inside),
                                                                          np.int64),
                                center=g.position, normal=frozen_array(normal),
