@@ -56,11 +56,12 @@ def _peaks(ds, gauge: str) -> dict:
 def one(spacing: float) -> dict:
     row = {"spacing_m": spacing}
     t0 = time.perf_counter()
-    # the whole tank: the active window (ditching3d's default) was checked at the SMAES
-    # numbers only, and the recorded results were made without it
+    # the whole tank of the scene's earlier size: the active window and the larger tank
+    # (ditching3d's defaults) were checked at the SMAES numbers only, and the recorded
+    # results were made without them
     ds3 = sphstudy.run("ditching3d", spacing=spacing, plate_width=WIDTH, gauges=(0.4,),
                        contact_area=math.pi * 0.00635 ** 2, ratios=RATIOS, progress=False,
-                       window_ahead=0.0, **PLATE)
+                       window_ahead=0.0, tank_side=0.5, tank_depth=0.3, **PLATE)
     row["3d"] = {"n_fluid": int(ds3.attrs["n_fluid"]), "n_wall": int(ds3.attrs["n_wall"]),
                  "steps": int(ds3.attrs["steps"]), "end_time_s": float(ds3.time[-1]),
                  "wall_s": time.perf_counter() - t0, **_peaks(ds3, "xi0.40")}

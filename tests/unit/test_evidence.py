@@ -205,6 +205,41 @@ def test_plate_rows_differ_only_in_their_sample_rate():
     assert {r.settings["correction"] for r in plan} >= {"riemann", "rusanov", "none"}
 
 
+def test_ditching_rows_repeat_and_their_comparisons_are_their_columns():
+    # 50 mm, the first 1.5 ms (a few seconds a run): the trailing edge's first contact
+    # pushes the plate up and reaches the ξ = 0.25 panel and the wide Π = 2 gauge (support
+    # 2 Π h = 0.3 m); the same rate twice gives bitwise the same figures, and the paper's
+    # three comparisons are the ratios and the lag of the row's own peaks
+    rows = [evidence.ditching_check(threads=1, spacing=0.05, tank_side=0.75, end_time=0.0015,
+                                    sample_rate=rate) for rate in (20000.0, 20000.0)]
+    table = pd.DataFrame(rows).drop(columns=["wall_s", "loop_s", "peak_rss_mb"])
+    assert table.iloc[0].equals(table.iloc[1])
+    row = rows[0]
+    assert row["tank_side"] == 0.75 and row["spacing"] == 0.05 and row["gauge"] == "xi0.25"
+    assert row["pi2_raw_Pa"] > 0.0 and row["contact_raw_Pa"] > 0.0
+    assert row["gauge_over_contact_raw"] == row["pi2_raw_Pa"] / row["contact_raw_Pa"] - 1.0
+    assert row["contact_lag_cfc_s"] == row["contact_cfc_time_s"] - row["pi2_cfc_time_s"]
+    assert row["post_contact_over_gauge_raw"] == (row["contact_raw_post_Pa"]
+                                                  / row["pi2_raw_post_Pa"])
+    assert row["force_peak_N"] > 0.0 and row["n_fluid"] > 0
+    plan = [r for r in evidence.plan(GRIDS) if r.experiment == "ditching"]
+    assert {r.settings["spacing"] for r in plan} >= {0.025, 0.02}
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_body_column_next_to_a_symmetry_plane_carries_three_quarters_of_its_load(dim):
+    # The invariant first: on the lattice a full model's column, over two or more layers,
+    # carries p Δx^(dim−1) (the discrete Σ 2 V² ∇W is consistent to 0.3 % at h = 1.5 Δx);
+    # one layer alone does not (86 %).  Then the half model: the column at y = Δx/2
+    # loses the fluid beyond the plane, a quarter of its load; the third column none
+    full, half = evidence.symmetry_column_share(dim=dim)
+    assert full == pytest.approx(1.0, abs=0.005)
+    assert half / full == pytest.approx(0.75, abs=0.01)
+    assert evidence.symmetry_column_share(dim=dim, layers=1)[0] < 0.9
+    full2, half2 = evidence.symmetry_column_share(dim=dim, offset=2)
+    assert half2 == full2 and evidence.symmetry_column_share(dim=dim, offset=1)[1] > 0.97
+
+
 def test_still_tank_rung_records_its_sound_speed():
     # 10 particles over H for 2 √(H/g): well under a second; the row carries the c0 it ran
     row = evidence.hydrostatic_row(10, "none", threads=1, settle=2.0, window=1.0,

@@ -124,6 +124,20 @@ properties:
       properties:
         label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
         correction: {type: string}
+  ditching:
+    type: array
+    items:
+      type: object
+      required: [spacing]
+      additionalProperties: false
+      description: >
+        one ditching3d run (sphstudy.evidence.ditching), once per sample rate where rates
+        are given; the scene's defaults for what is not set
+      properties:
+        spacing: {type: number, exclusiveMinimum: 0, description: particle spacing, m}
+        tank_side: {type: number, exclusiveMinimum: 0, description: over the plate width}
+        tank_depth: {type: number, exclusiveMinimum: 0, description: over the plate length}
+        rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
   stress:
     type: object
     required: [base, plate_sink, samples, cfl, cfl_sweeps, c0_factor, alpha, wedge_speed,

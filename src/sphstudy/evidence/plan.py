@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..state import CORRECTION_NAMES
+from .ditching import ditching_check
 from .ladders import dam_break_row, hydrostatic_row
 from .plate import plate_scene_check
 from .ringing import ringing_row
@@ -22,7 +23,8 @@ TABLES = {"wedge_ladder": "cost_vs_error.csv", "hydrostatic_ladder": "hydrostati
           "dam_break_ladder": "dam_break_ladder.csv", "wedge_coarse": "wedge_coarse.csv",
           "wedge_spread": "wedge_spread.csv", "wedge_root": "wedge_root.csv",
           "wedge_ringing": "wedge_ringing.csv", "plate_spread": "plate_spread.csv",
-          "wedge_angles": "wedge_angles.csv", "stress": "stability.csv"}
+          "wedge_angles": "wedge_angles.csv", "ditching": "ditching3d.csv",
+          "stress": "stability.csv"}
 
 
 @dataclass(frozen=True)
@@ -101,6 +103,10 @@ def plan(grids: dict) -> list[EvidenceRun]:
                     h_factor=float(hf))
     for g in grids.get("wedge_ringing", []):
         add("wedge_ringing", **g)
+    for g in grids.get("ditching", []):
+        for rate in g.get("rates", [None]):
+            extra = {} if rate is None else {"sample_rate": float(rate)}
+            add("ditching", **{k: v for k, v in g.items() if k != "rates"}, **extra)
     stress = grids.get("stress")
     if stress:
         for corr in _corrections(stress):
@@ -129,6 +135,8 @@ def run_rows(run: EvidenceRun, grids: dict, *, threads: int, echo=None) -> list[
         return [wedge_root_row(s.pop("spacing"), threads=threads, **s)]
     if run.experiment == "wedge_ringing":
         return [ringing_row(threads=threads, **s)]
+    if run.experiment == "ditching":
+        return [ditching_check(threads=threads, **s)]
     if run.experiment == "stress":
         cases = [c for c in stress_cases(grids["stress"], [s["correction"]])
                  if c.sweep == s["sweep"]]

@@ -25,6 +25,10 @@ class DitchingParams:
     frozen 1.25 L ahead of the spray root and 0.5 L behind the trailing edge) changes the
     gauge, panel and force histories by at most 0.24 % of their peaks against the whole
     tank at Δx = 20 mm and halves the run time (docs/accuracy.md, "The active window").
+    The tank (1.5 W of water beside the plate's side edge, 0.8 L deep) is one whose
+    pressures at ξ = 0.25 a larger one (2 W, 1 L) moves by under 1 % at Δx = 25 mm (the
+    vertical force by 3 %); the earlier 0.5 W × 0.3 L put the gauge peaks 7 % and the force
+    25 % high (docs/accuracy.md, "The ditching tank").
     """
 
     pitch: float = spec(10.0, "pitch angle α, leading edge up (kept constant)", "deg",
@@ -43,8 +47,8 @@ class DitchingParams:
                          hi=20.0)
     contact_area: float = spec(0.0016, "area of the square contact panel centred on each gauge",
                                "m^2", lo=0.0, hi=1.0, lo_open=True)
-    tank_depth: float = spec(0.3, "water depth over the plate length", lo=0.05, hi=10.0)
-    tank_side: float = spec(0.5, "water beyond the plate's side edge, over the plate width",
+    tank_depth: float = spec(0.8, "water depth over the plate length", lo=0.05, hi=10.0)
+    tank_side: float = spec(1.5, "water beyond the plate's side edge, over the plate width",
                             lo=0.05, hi=10.0)
     tank_ahead: float = spec(0.25, "water ahead of the leading edge's final position, over L",
                              lo=0.0, hi=10.0)
