@@ -237,7 +237,8 @@ def test_a_body_column_next_to_a_symmetry_plane_carries_three_quarters_of_its_lo
     assert half / full == pytest.approx(0.75, abs=0.01)
     assert evidence.symmetry_column_share(dim=dim, layers=1)[0] < 0.9
     full2, half2 = evidence.symmetry_column_share(dim=dim, offset=2)
-    assert half2 == full2 and evidence.symmetry_column_share(dim=dim, offset=1)[1] > 0.97
+    assert half2 == pytest.approx(full2, rel=1e-12)
+    assert evidence.symmetry_column_share(dim=dim, offset=1)[1] > 0.97
 
 
 def test_still_tank_rung_records_its_sound_speed():

@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from ..filters import cfc_filter, sample_rate_of
+from ..numerics.smoothing import wendland_c2_alpha, wendland_c2_gradient_factor
 from ..output import scene_params
 from ..run import run
 from .tables import peak_rss_mb
@@ -101,10 +102,10 @@ def symmetry_column_share(*, h_over_dx: float = 1.5, dim: int = 3, offset: int =
 
     A flat face z = 0 over a uniform pressure p; fluid on the lattice (i + ½) Δx below it,
     body particles on the lattice above it, ``layers`` deep.  A body particle's load is the
-    reaction of its fluid pairs, Σ_f 2 p V² ∇W (Wendland C2, support 2h).  The column
-    ``offset`` columns from the plane (0: at y = Δx/2) is summed once with the fluid on both
-    sides of the plane (a full model) and once with the fluid on its own side only (a half
-    model, whose plane is a wall that does not load the body).
+    reaction of its fluid pairs, Σ_f 2 p V² ∇W (the engine's Wendland C2, support 2h).  The
+    column ``offset`` columns from the plane (0: at y = Δx/2) is summed once with the fluid
+    on both sides of the plane (a full model) and once with the fluid on its own side only
+    (a half model, whose plane is a wall that does not load the body).
 
     Returns
     -------
@@ -116,16 +117,16 @@ def symmetry_column_share(*, h_over_dx: float = 1.5, dim: int = 3, offset: int =
     depth = -(np.arange(reach) + 0.5)
     grids = np.meshgrid(*([side] * (dim - 1) + [depth]), indexing="ij")
     fluid = np.stack([g.ravel() for g in grids], axis=1)
-    alpha = 7.0 / (4.0 * math.pi * h * h) if dim == 2 else 21.0 / (16.0 * math.pi * h ** 3)
+    alpha = wendland_c2_alpha(h, dim)
     sums = {"full": 0.0, "half": 0.0}
     for layer in range(layers):
         body = np.full(dim, 0.5)
         body[dim - 2] += offset                 # the axis normal to the plane (y; x in 2D)
         body[-1] = layer + 0.5
         r = fluid - body
-        q = np.sqrt((r * r).sum(axis=1)) / h
-        f = np.where(q < 2.0, -5.0 * alpha * (1.0 - 0.5 * q) ** 3 / (h * h), 0.0)
-        load = 2.0 * f * r[:, -1]               # 2 p V² F(r) r_z with p = V = 1
+        f = np.array([wendland_c2_gradient_factor(d, h, alpha)
+                      for d in np.sqrt((r * r).sum(axis=1))])
+        load = 2.0 * f * r[:, -1]               # 2 p V² F(r) r_z with p = V = 1 (Δx units)
         sums["full"] += load.sum()
         sums["half"] += load[fluid[:, dim - 2] > 0.0].sum()
     return float(sums["full"]), float(sums["half"])
