@@ -22,9 +22,11 @@ class DitchingParams:
 
     The scene recommends ``plate.PLATE_SOLVER_DEFAULTS`` (correction ``riemann``, α = 0.1,
     no tension, slip walls; the reasons are given there).  The active window (water
-    frozen 1.25 L ahead of the spray root and 0.5 L behind the trailing edge) changes the
+    frozen 1.25 L ahead of the spray root and 0.5 L behind the trailing edge) changed the
     gauge, panel and force histories by at most 0.24 % of their peaks against the whole
-    tank at Δx = 20 mm and halves the run time (docs/accuracy.md, "The active window").
+    tank at Δx = 20 mm in the earlier tank and halved the run time; in the tank below its
+    front is too close (1.4–1.8 % at Δx = 50 mm; 2 L ahead: 0.4–1.0 %) and is to be
+    re-chosen (docs/accuracy.md, "The active window").
     The tank (1.5 W of water beside the plate's side edge, 0.8 L deep) is one whose
     pressures at ξ = 0.25 a larger one (2 W, 1 L) moves by under 1 % at Δx = 25 mm (the
     vertical force by 3 %); the earlier 0.5 W × 0.3 L put the gauge peaks 7 % and the force
