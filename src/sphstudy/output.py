@@ -187,6 +187,8 @@ def _dataset(config, scene, sim, times, records, snaps, snapshots, wall, threads
         "n_fluid": scene.n_fluid,
         "n_wall": scene.n_wall, "steps": sim.steps, "wall_time_s": wall,
         "loop_time_s": sim.loop_time, "threads": threads,
+        # the half model's planes, whose mirrored fluid the body loads include
+        "symmetry_planes": ", ".join(f"{'xyz'[s.axis]} = {s.at:g} m" for s in scene.symmetry),
         "sphstudy_version": __version__, "config": config.to_json()})
     return ds
 

@@ -81,6 +81,20 @@ def shifting_params(cfg: SolverConfig, *, h: float, spacing: float, dim: int) ->
             "shift_max": 0.1 * h, "shift_every": int(cfg.shifting_every)}
 
 
+def symmetry_params(scene: SceneDescription) -> dict:
+    """``sym_on`` and ``sym_at`` of :class:`~sphstudy.state.Params` from the scene's
+    symmetry planes (one per horizontal axis at most)."""
+    on = np.zeros(scene.dimension, np.int64)
+    at = np.zeros(scene.dimension)
+    for plane in scene.symmetry:
+        if not 0 <= plane.axis < scene.dimension - 1 or on[plane.axis]:
+            raise ValueError(f"scene {scene.name!r}: symmetry plane axis {plane.axis} must be "
+                             f"a horizontal axis (0 to {scene.dimension - 2}), once")
+        on[plane.axis] = 1
+        at[plane.axis] = float(plane.at)
+    return {"sym_on": on, "sym_at": at}
+
+
 def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
     """Numba constants for ``scene`` under ``cfg``."""
     kinds = {b.motion.kind for b in scene.bodies}
@@ -113,6 +127,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         window_behind=0.0 if scene.window is None else float(scene.window.behind),
         window_ahead=0.0 if scene.window is None else float(scene.window.ahead),
         window_speed=0.0 if scene.window is None else float(scene.window.speed),
+        **symmetry_params(scene),
         **correction_params(cfg, h=h, c0=c0),
         **shifting_params(cfg, h=h, spacing=scene.spacing, dim=scene.dimension))
 

@@ -303,6 +303,12 @@ class Params(NamedTuple):
     window_behind: float
     window_ahead: float
     window_speed: float
+    # symmetry planes of a half (or quarter) model: sym_on[d] = 1 where the plane
+    # x_d = sym_at[d] (m) bounds the fluid, which lies on its x_d > sym_at[d] side (a
+    # horizontal axis only); boundary particles within 2h before it also carry the load of
+    # the mirrored fluid (numerics/walls.py, boundary_forces)
+    sym_on: np.ndarray
+    sym_at: np.ndarray
 
 
 def empty_fluid(n: int, dim: int, *, shifting: bool = False,

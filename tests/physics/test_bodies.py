@@ -7,7 +7,7 @@ from sphstudy.config import SolverConfig
 from sphstudy.scenes.base import Motion
 from sphstudy.solver import Simulation
 
-from .bodies import bottom_gauge, tank_with_box
+from .bodies import bottom_gauge, box_in_still_water, tank_with_box
 
 G = 9.81
 SOLVER = SolverConfig(progress=False)
@@ -28,6 +28,42 @@ def test_fixed_submerged_box_feels_its_buoyancy():
     buoyancy = 1000.0 * G * 0.2 * 0.2
     assert abs(fz / buoyancy - 1) < 0.02
     assert abs(np.mean(forces, axis=0)[0]) < 0.02 * buoyancy
+
+
+def _box_loads(dim, **kw):
+    """Body-frame positions and fluid loads (N, N/m in 2D) of the box's particles at t = 0."""
+    sim = Simulation(box_in_still_water(dim=dim, **kw), SolverConfig(progress=False,
+                                                                      correction="riemann"))
+    m = sim.boundary.body == 0
+    return sim.boundary.local[m].copy(), sim.boundary.force[m].copy()
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_half_model_body_carries_the_load_of_the_mirrored_fluid(dim):
+    # A box in still water, cut by a symmetry plane, against the whole box: each body
+    # particle of the half model carries the load it has in the full model.  At t = 0 the
+    # water beyond the plane is the mirror image of the water before it, so the loads agree
+    # but for the body particles' extrapolated wall pressure, whose Shepard sums the half
+    # model forms from its own side: in hydrostatic water that differs only by the density
+    # change across the kernel, Δρ/ρ ~ g 2h / c0² ≈ 1e-5 (measured 3e-6 in 2D and 3D),
+    # so 1e-4 of the largest particle load.  Without the mirrored fluid (the plane not
+    # declared), the column next to the plane carries 75 % of its load, the share the
+    # kernel sums give (evidence.symmetry_column_share: 0.743 in 2D, 0.750 in 3D).
+    from sphstudy.evidence import symmetry_column_share
+
+    ax = dim - 2
+    full_local, full = _box_loads(dim, half=False)
+    index = {tuple(np.round(q, 9)): i for i, q in enumerate(full_local)}
+    for declare in (True, False):
+        local, load = _box_loads(dim, half=True, declare=declare)
+        ref = full[[index[tuple(np.round(q, 9))] for q in local]]
+        if declare:
+            np.testing.assert_allclose(load, ref, rtol=0, atol=1e-4 * np.abs(full).max())
+        else:
+            column = np.isclose(local[:, ax], local[:, ax].min()) & (local[:, -1] < 0)
+            share = load[column, -1].sum() / ref[column, -1].sum()
+            full_share, half_share = symmetry_column_share(dim=dim)
+            assert share == pytest.approx(half_share / full_share, abs=0.02)
 
 
 def test_gauge_follows_moving_body_and_is_dry_above_water():

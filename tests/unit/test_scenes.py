@@ -147,3 +147,46 @@ def test_plate_scenes_write_the_gauge_contract(name, overrides):
     np.testing.assert_allclose(x, vx * ds.time.values, atol=1e-12)
     # the trailing edge has sunk into the water: it pushes the plate up
     assert ds.body_force.sel(body="plate", axis="z").values[-1] > 0.0
+
+
+@pytest.mark.parametrize("source,overrides,axes", [
+    ("wedge2d", {}, [0]), ("wedge2d", {"symmetric": "false"}, []),
+    ("ditching3d", {"spacing": "0.05"}, [1]), ("flat_plate2d", {}, []),
+    ("examples/wedge10.yaml", {}, [0]), ("examples/vhull3d.yaml", {"spacing": "0.025"}, [0, 1]),
+    ("examples/cylinder.yaml", {"spacing": "0.01"}, [0])])
+def test_half_models_declare_their_symmetry_planes_where_the_water_ends(source, overrides,
+                                                                        axes):
+    # a declared plane is what the body loads are mirrored across (numerics/walls.py): it
+    # must be the face of the half model, the water and the body Δx/2 or more inside it
+    # and the plane's wall particles beyond it; a full model declares none
+    from pathlib import Path
+    if source.endswith(".yaml"):
+        source = str(Path(__file__).parents[2] / source)
+    cfg = make_run_config(source, overrides)
+    sc = build_scene(cfg.scene, cfg.params, cfg.solver)
+    assert [p.axis for p in sc.symmetry] == axes
+    dx = sc.spacing
+    for plane in sc.symmetry:
+        d = sc.fluid_pos[:, plane.axis] - plane.at
+        assert d.min() == pytest.approx(0.5 * dx)
+        assert np.any(sc.wall_pos[:, plane.axis] < plane.at)
+        for b in sc.bodies:
+            c, s = np.cos(b.angle), np.sin(b.angle)
+            world = b.local + b.position
+            world[:, 0] = b.position[0] + c * b.local[:, 0] - s * b.local[:, -1]
+            assert world[:, plane.axis].min() - plane.at >= 0.5 * dx * (1 - 1e-9)
+
+
+def test_a_symmetry_plane_must_lie_on_a_horizontal_axis_once():
+    import dataclasses
+
+    from sphstudy.scenes import SymmetryPlane
+    from sphstudy.solver import make_params
+
+    cfg = make_run_config("wedge2d", {"spacing": "0.02"})
+    sc = build_scene("wedge2d", cfg.params, cfg.solver)
+    prm = make_params(sc, cfg.solver)
+    assert list(prm.sym_on) == [1, 0] and list(prm.sym_at) == [0.0, 0.0]
+    for planes in [(SymmetryPlane(axis=1),), (SymmetryPlane(axis=0), SymmetryPlane(axis=0))]:
+        with pytest.raises(ValueError, match="horizontal axis"):
+            make_params(dataclasses.replace(sc, symmetry=planes), cfg.solver)

@@ -136,6 +136,49 @@ def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, o
                 bpk[kb, inorm + 2] = s2 * inv
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, fpk, grid, prm):
+    """Σ_f −m_f cm_fw r_fw (N, N/m in 2D) on a boundary particle at (x0, x1, x2) m moving
+    at (v0, v1, v2) m/s, with normal (n0, n1, n2) (``prm.riemann_walls``) and packed state
+    ρ_w, p_w/ρ_w², c_w, m_w; the unused third components are 0 in 2D."""
+    dim = grid.lo.shape[0]
+    support2 = 4.0 * prm.h * prm.h
+    irho = 2 * dim + PACK_RHO
+    ipr = 2 * dim + PACK_PR
+    ic = 2 * dim + PACK_C
+    im = 2 * dim + PACK_M
+    cx, y_lo, y_hi, z_lo, z_hi = cell_window(x0, x1, x2, dim, grid.lo, grid.inv_cell,
+                                             grid.dims, grid.reach)
+    f0 = 0.0
+    f1 = 0.0
+    f2 = 0.0
+    for iz in range(z_lo, z_hi):
+        for iy in range(y_lo, y_hi):
+            a, e = row_span(grid.f_start, grid.dims, grid.reach, cx,
+                            window_row(iy, iz, dim, grid.dims))
+            for j in range(a, e):
+                r0 = fpk[j, 0] - x0
+                r1 = fpk[j, 1] - x1
+                r2 = fpk[j, 2] - x2 if dim == 3 else 0.0
+                rr = r0 * r0 + r1 * r1 + r2 * r2
+                if rr < support2:
+                    u0 = fpk[j, dim] - v0
+                    u1 = fpk[j, dim + 1] - v1
+                    u2 = fpk[j, dim + 2] - v2 if dim == 3 else 0.0
+                    vr = u0 * r0 + u1 * r1 + u2 * r2
+                    rho_f = fpk[j, irho]
+                    prw = wall_side_pr(fpk[j, ipr] * rho_f * rho_f, rho_f, prm)
+                    un = u0 * n0 + u1 * n1 + u2 * n2 if prm.riemann_walls else 0.0
+                    cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
+                                                           fpk[j, ic], cs_w, m_w,
+                                                           prm.alpha_wall, prm, True, un)
+                    s = -fpk[j, im] * cm
+                    f0 += s * r0
+                    f1 += s * r1
+                    f2 += s * r2
+    return f0, f1, f2
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
     """Hydrodynamic force (N, N/m in 2D) on every boundary particle from its fluid neighbours.
@@ -144,54 +187,63 @@ def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
     momentum equation (fluid argument first), so the loads on walls and bodies
     are exactly the reaction of what the fluid feels.  out_force is indexed by
     particle.
+
+    Symmetry planes (``prm.sym_on``, ``prm.sym_at``): a body or wall particle on the
+    fluid's side of a plane and within 2h of it also carries the load of the mirrored fluid
+    beyond it, which a full model has and a half model's plane (a wall, which loads no
+    body) lacks: the column next to the plane would otherwise carry about 75 % of its load
+    (``evidence.symmetry_column_share``).  The plane's own wall particles, beyond it, are
+    not mirrored.  The mirror image f' of fluid particle f pairs
+    with w as f pairs with w's image w' (x and v reflected), so the load is Σ over the
+    images w' of every non-empty set of planes within 2h, each reflected back.
     """
     dim = grid.lo.shape[0]
-    support2 = 4.0 * prm.h * prm.h
     irho = 2 * dim + PACK_RHO
     ipr = 2 * dim + PACK_PR
     ic = 2 * dim + PACK_C
     im = 2 * dim + PACK_M
     inorm = 2 * dim + PACK_NORMAL
+    reach = 2.0 * prm.h
+    at0 = prm.sym_at[0]
+    at1 = prm.sym_at[1]
     for kb in prange(bpk.shape[0]):
         w = b_order[kb]
         x0 = bpk[kb, 0]
         x1 = bpk[kb, 1]
         x2 = bpk[kb, 2] if dim == 3 else 0.0
-        cx, y_lo, y_hi, z_lo, z_hi = cell_window(x0, x1, x2, dim, grid.lo, grid.inv_cell,
-                                                 grid.dims, grid.reach)
+        v0 = bpk[kb, dim]
+        v1 = bpk[kb, dim + 1]
+        v2 = bpk[kb, dim + 2] if dim == 3 else 0.0
+        n0 = n1 = n2 = 0.0
+        if prm.riemann_walls:
+            n0 = bpk[kb, inorm]
+            n1 = bpk[kb, inorm + 1]
+            n2 = bpk[kb, inorm + 2] if dim == 3 else 0.0
         rho_w = bpk[kb, irho]
         pr_w = bpk[kb, ipr]
         cs_w = bpk[kb, ic]
         m_w = bpk[kb, im]
-        f0 = 0.0
-        f1 = 0.0
-        f2 = 0.0
-        for iz in range(z_lo, z_hi):
-            for iy in range(y_lo, y_hi):
-                a, e = row_span(grid.f_start, grid.dims, grid.reach, cx,
-                                window_row(iy, iz, dim, grid.dims))
-                for j in range(a, e):
-                    r0 = fpk[j, 0] - x0
-                    r1 = fpk[j, 1] - x1
-                    r2 = fpk[j, 2] - x2 if dim == 3 else 0.0
-                    rr = r0 * r0 + r1 * r1 + r2 * r2
-                    if rr < support2:
-                        vr = (fpk[j, dim] - bpk[kb, dim]) * r0 + (fpk[j, dim + 1] - bpk[kb, dim + 1]) * r1
-                        if dim == 3:
-                            vr += (fpk[j, dim + 2] - bpk[kb, dim + 2]) * r2
-                        rho_f = fpk[j, irho]
-                        prw = wall_side_pr(fpk[j, ipr] * rho_f * rho_f, rho_f, prm)
-                        un = 0.0
-                        if prm.riemann_walls:
-                            for d in range(dim):
-                                un += (fpk[j, dim + d] - bpk[kb, dim + d]) * bpk[kb, inorm + d]
-                        cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
-                                                               fpk[j, ic], cs_w, m_w,
-                                                               prm.alpha_wall, prm, True, un)
-                        s = -fpk[j, im] * cm
-                        f0 += s * r0
-                        f1 += s * r1
-                        f2 += s * r2
+        f0, f1, f2 = _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w,
+                                 fpk, grid, prm)
+        # bit d of ``near``: the plane of axis d is within 2h (planes are on horizontal
+        # axes only: x in 2D, x or y in 3D)
+        near = 0
+        if prm.sym_on[0] and 0.0 < x0 - at0 < reach:
+            near |= 1
+        if dim == 3 and prm.sym_on[1] and 0.0 < x1 - at1 < reach:
+            near |= 2
+        for mask in range(1, near + 1):
+            if mask & near != mask:
+                continue
+            s0 = -1.0 if mask & 1 else 1.0
+            s1 = -1.0 if mask & 2 else 1.0
+            g0, g1, g2 = _fluid_load(x0 if s0 > 0.0 else 2.0 * at0 - x0,
+                                     x1 if s1 > 0.0 else 2.0 * at1 - x1, x2,
+                                     s0 * v0, s1 * v1, v2, s0 * n0, s1 * n1, n2,
+                                     rho_w, pr_w, cs_w, m_w, fpk, grid, prm)
+            f0 += s0 * g0
+            f1 += s1 * g1
+            f2 += g2
         out_force[w, 0] = f0
         out_force[w, 1] = f1
         if dim == 3:

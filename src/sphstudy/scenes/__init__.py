@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..fields import ConfigError
 from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec,
-                   SolverSettings, WindowSpec, frozen_array)
+                   SolverSettings, SymmetryPlane, WindowSpec, frozen_array)
 from .dam_break import DamBreak
 from .ditching import Ditching
 from .flat_plate import FlatPlate
@@ -115,6 +115,7 @@ for _scene in (Hydrostatic(), DamBreak(), Wedge(), FlatPlate(), Ditching()):
     register(_scene)
 
 __all__ = ["BodySpec", "FileScene", "GaugeSpec", "Motion", "SCENES", "Scene",
-           "SceneDescription", "SegmentSpec", "SolverSettings", "WindowSpec", "build_scene",
+           "SceneDescription", "SegmentSpec", "SolverSettings", "SymmetryPlane", "WindowSpec",
+           "build_scene",
            "frozen_array", "get_scene", "import_scene_module", "is_scene_file",
            "load_scene_file", "register", "resolve_scene", "scene_from_file"]

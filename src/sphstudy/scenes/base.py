@@ -135,6 +135,20 @@ class WindowSpec:
 
 
 @dataclass(frozen=True, kw_only=True)
+class SymmetryPlane:
+    """A symmetry plane of a half (or quarter) model: x_axis = ``at`` (m), the fluid on its
+    x_axis > at side; ``axis`` is horizontal (0: x; 1: y in 3D).
+
+    The scene builds the plane's wall particles itself (as for any wall); declaring the
+    plane makes the body and wall particles within 2h before it also carry the load of the
+    mirrored fluid, which the plane's wall does not give them (:func:`sphstudy.numerics.walls.boundary_forces`).
+    """
+
+    axis: int
+    at: float = 0.0
+
+
+@dataclass(frozen=True, kw_only=True)
 class SceneDescription:
     """Particles, walls, bodies, gauges and run defaults of one scene (SI units).
 
@@ -148,6 +162,7 @@ class SceneDescription:
     particle leaving the domain above this height is retired as spray (mass 0),
     anywhere else it stops the run (default: never retired).  window : an active window
     (:class:`WindowSpec`) outside which the fluid is frozen; None: all fluid is integrated.
+    symmetry : the model's symmetry planes (:class:`SymmetryPlane`, one per axis at most).
     """
 
     name: str
@@ -168,6 +183,7 @@ class SceneDescription:
     ratios: tuple = (1.0, 2.0)
     spray_z: float = float("inf")
     window: WindowSpec | None = None
+    symmetry: tuple = ()
 
     @property
     def n_fluid(self) -> int:

@@ -9,8 +9,8 @@ import numpy as np
 
 from ..fields import ConfigError, spec
 from ..geometry import lattice_block, wall_layers
-from .base import (BodySpec, Motion, Scene, SceneDescription, SolverSettings, WindowSpec,
-                   frozen_array)
+from .base import (BodySpec, Motion, Scene, SceneDescription, SolverSettings, SymmetryPlane,
+                   WindowSpec, frozen_array)
 from .plate import (PLATE_DEFAULTS_WHY, PLATE_SOLVER_DEFAULTS, check_clear_of_bottom,
                     plate_particles, spray_root_speed, submersion_time, surface_gauges,
                     surface_segments, tank)
@@ -73,7 +73,8 @@ def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescriptio
 
     The flow is symmetric about the plate's centre plane, so only y ≥ 0 is
     simulated, against a symmetry wall at y = 0 that rises above the plate
-    (water pushed up along the plate must not cross it).  The run ends
+    (water pushed up along the plate must not cross it); the plane is declared, so the
+    plate's loads include the mirrored water's.  The run ends
     ``end_margin`` after the geometric wetting time of the foremost gauge (the
     calm level reaching it, an upper bound with pile-up), so the domain is only
     as long as the plate travels by then: water from ``tank_behind`` L behind
@@ -112,7 +113,8 @@ def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescriptio
         u_max=spray_root_speed(p.vx, p.vz, p.pitch), end_time=end, sample_rate=20000.0,
         bodies=(body,), gauges=gauges, segments=segments, ratios=tuple(p.ratios), spray_z=0.0,
         window=(WindowSpec(body=0, behind=-p.window_behind * L, ahead=p.window_ahead * L,
-                           speed=p.vz / math.tan(pitch)) if p.window_ahead > 0.0 else None))
+                           speed=p.vz / math.tan(pitch)) if p.window_ahead > 0.0 else None),
+        symmetry=(SymmetryPlane(axis=1, at=0.0),))
 
 
 class Ditching(Scene):

@@ -18,7 +18,8 @@ import numpy as np
 from ..fields import ConfigError, spec
 from ..geometry import (lattice_block, mesh_body_particles, polygon_body_layers, wall_layers,
                         wall_shell, whole_spacings)
-from .base import BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
+from .base import (BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings,
+                   SymmetryPlane, frozen_array)
 from .file_content import AXES, FACES, PanelFile, SceneFile
 from .file_parse import parse_scene_file
 
@@ -200,7 +201,9 @@ class FileScene(Scene):
             domain_lo=frozen_array(lo), domain_hi=frozen_array(hi), u_max=p.u_max,
             end_time=sf.end_time, sample_rate=sf.sample_rate, bodies=bodies,
             gauges=tuple(gauges), segments=tuple(segments), ratios=tuple(p.ratios),
-            spray_z=float(hi_w[-1]))
+            spray_z=float(hi_w[-1]),
+            symmetry=tuple(SymmetryPlane(axis=a, at=float(lo_w[a]))
+                           for a in (0 if n == "x" else 1 for n in sf.symmetry)))
 
     def _segment(self, panel: PanelFile, local: np.ndarray, dx: float,
                  layers: int) -> SegmentSpec:

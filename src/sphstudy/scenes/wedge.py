@@ -9,7 +9,8 @@ import numpy as np
 
 from ..fields import ConfigError, spec
 from ..geometry import lattice_block, polygon_body_layers, wall_layers, wall_shell, whole_spacings
-from .base import BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
+from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings,
+                   SymmetryPlane, frozen_array)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -114,7 +115,8 @@ def build_wedge(p: WedgeParams, solver: SolverSettings) -> SceneDescription:
         u_max=u_jet, end_time=end, sample_rate=20000.0,
         bodies=(BodySpec(name="wedge", local=frozen_array(local), position=frozen_array([0, 0]),
                          motion=motion),),
-        gauges=tuple(gauges), segments=tuple(segments), ratios=tuple(p.ratios), spray_z=0.0)
+        gauges=tuple(gauges), segments=tuple(segments), ratios=tuple(p.ratios), spray_z=0.0,
+        symmetry=(SymmetryPlane(axis=0, at=0.0),) if p.symmetric else ())
 
 
 class Wedge(Scene):
