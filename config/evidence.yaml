@@ -90,21 +90,24 @@ wedge_ringing:
 # the 3D ditching plate (ditching3d.csv, sphstudy.evidence.ditching): at 25 mm the water
 # beside (tank_side, over the plate width) and below (tank_depth, over L) the plate against
 # more of it, the scene's earlier tank (0.5, 0.3) among them, and the scene's tank (1.5,
-# 0.8) against a larger one; at 20 mm the earlier and the scene's tank beside the paper's
-# fig. 6 (20 mm: the finest run made; about 40 min on 2 cores)
+# 0.8) against a larger one, all with the earlier window (1.25 L ahead, 0.5 L behind); at
+# 20 mm the earlier and the scene's tank with it (the finest runs made, 33 min of loop);
+# then the scene's defaults (its tank and window) at 25 mm; the paper's fig. 6 figures are
+# in every row
 ditching:
-  - {spacing: 0.025, tank_side: 0.25, tank_depth: 0.3}
-  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.3}
-  - {spacing: 0.025, tank_side: 1.0, tank_depth: 0.3}
-  - {spacing: 0.025, tank_side: 1.5, tank_depth: 0.3}
-  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.2}
-  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.45}
-  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.6}
-  - {spacing: 0.025, tank_side: 1.0, tank_depth: 0.6}
+  - {spacing: 0.025, tank_side: 0.25, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 1.0, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 1.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.2, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.45, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.6, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 1.0, tank_depth: 0.6, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 1.5, tank_depth: 0.8, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.025, tank_side: 2.0, tank_depth: 1.0, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.02, tank_side: 0.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
+  - {spacing: 0.02, tank_side: 1.5, tank_depth: 0.8, window_ahead: 1.25, window_behind: 0.5}
   - {spacing: 0.025}
-  - {spacing: 0.025, tank_side: 2.0, tank_depth: 1.0}
-  - {spacing: 0.02, tank_side: 0.5, tank_depth: 0.3}
-  - {spacing: 0.02}
 
 # the stability stress map (stability.csv, stability.png): CFL against each axis
 stress:

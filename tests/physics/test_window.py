@@ -59,7 +59,7 @@ def test_frozen_water_keeps_its_state_bit_for_bit():
     assert f.mass.sum() == pytest.approx(m0, rel=1e-12)
 
 
-#: the tank the window's reach was measured in (0.5 W beside the plate, 0.3 L deep)
+#: the tank the window's reach was first measured in (0.5 W beside the plate, 0.3 L deep)
 WINDOW_TANK = {"tank_side": 0.5, "tank_depth": 0.3}
 
 
@@ -73,21 +73,17 @@ def whole_and_window(request):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("quantity", ["gauge", "panel", "force"])
-def test_ditching_loads_do_not_depend_on_the_window(whole_and_window, quantity, request):
+def test_ditching_loads_do_not_depend_on_the_window(whole_and_window, quantity):
     """The Π = 2 gauge, the contact panel and the vertical plate force over the whole run,
-    the scene's window (1.25 L ahead of the spray root, 0.5 L behind the trailing edge)
+    the scene's window (2 L ahead of the spray root, 0.75 L behind the trailing edge)
     against the whole tank: every sample within 1 % of the whole run's peak, the bound of
-    issue 22.  Measured at this spacing in the tank the window was sized in: 0.17 %, 0.21 %
-    and 0.17 % (at Δx = 20 mm: 0.20 %, 0.22 %, 0.21 %); a front 0.5 L ahead of the root
-    gives 7.5 %, 17 % and 4.3 %, so the test can fail.  In the scene's larger tank (1.5 W,
-    0.8 L) the same window moves them by 1.39 %, 1.75 % and 1.83 %: the displacement flow
-    ahead of the plate reaches further in deeper, wider water, and the front must move
-    (2 L ahead of the root: 0.40 %, 0.55 %, 1.02 %); until it does, that case is an
-    expected failure (docs/accuracy.md, "The active window")."""
-    tank, whole, window = whole_and_window
-    if tank == "scene_tank":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=(
-            "window front 1.25 L ahead of the root is too close in the 1.5 W x 0.8 L tank")))
+    issue 22.  Measured at this spacing in the scene's tank (1.5 W beside the plate, 0.8 L
+    deep): 0.25 %, 0.33 % and 0.61 %, where two whole-tank runs perturbed by the sample
+    rate differ by 0.02 %, 0.03 % and 0.08 %; the earlier window (1.25 L ahead, 0.5 L
+    behind) gives 1.39 %, 1.75 % and 1.84 % there, so the test can fail (docs/accuracy.md,
+    "The active window").  In the smaller tank the window was first sized in (0.5 W, 0.3 L)
+    the earlier window gave 0.17 %, 0.21 % and 0.17 %."""
+    _, whole, window = whole_and_window
     pick = {"gauge": lambda ds: ds.p_gauge.sel(ratio=2.0)[0],
             "panel": lambda ds: ds.p_contact[0],
             "force": lambda ds: ds.body_force[0, 2]}[quantity]

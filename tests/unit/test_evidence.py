@@ -222,6 +222,7 @@ def test_ditching_rows_repeat_and_their_comparisons_are_their_columns():
     assert row["post_contact_over_gauge_raw"] == (row["contact_raw_post_Pa"]
                                                   / row["pi2_raw_post_Pa"])
     assert row["force_peak_N"] > 0.0 and row["n_fluid"] > 0
+    assert row["mirrored_loads"] is True                 # the scene declares its y = 0 plane
     plan = [r for r in evidence.plan(GRIDS) if r.experiment == "ditching"]
     assert {r.settings["spacing"] for r in plan} >= {0.025, 0.02}
 

@@ -137,6 +137,8 @@ properties:
         spacing: {type: number, exclusiveMinimum: 0, description: particle spacing, m}
         tank_side: {type: number, exclusiveMinimum: 0, description: over the plate width}
         tank_depth: {type: number, exclusiveMinimum: 0, description: over the plate length}
+        window_ahead: {type: number, minimum: 0, description: "active window's front, over L"}
+        window_behind: {type: number, minimum: 0, description: "active window's back, over L"}
         rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
   stress:
     type: object

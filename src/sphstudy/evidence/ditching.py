@@ -41,7 +41,8 @@ def ditching_row(ds: xr.Dataset, *, threads: int) -> dict:
     """One table row of a ``ditching3d`` run dataset ``ds``.
 
     Columns: the tank and window parameters, spacing (m), sample rate (Hz), particles,
-    steps, wall and loop time (s), peak memory (MB); for the first gauge position, its
+    steps, wall and loop time (s), peak memory (MB), whether the body loads include the
+    mirrored fluid beyond the symmetry plane (``mirrored_loads``); for the first gauge position, its
     Π = 1 and 2 gauge and its contact panel, each raw and after CFC 1000: the peak (Pa),
     its time (s) and the mean from the peak to the end of the run (Pa, ``post``); the
     paper's three comparisons at Π = 2 (``gauge_over_contact`` peak ratio − 1,
@@ -59,7 +60,10 @@ def ditching_row(ds: xr.Dataset, *, threads: int) -> dict:
                 "n_fluid": int(ds.attrs["n_fluid"]), "n_wall": int(ds.attrs["n_wall"]),
                 "steps": int(ds.attrs["steps"]), "wall_s": float(ds.attrs["wall_time_s"]),
                 "loop_s": float(ds.attrs["loop_time_s"]), "threads": threads,
-                "peak_rss_mb": peak_rss_mb()})
+                "peak_rss_mb": peak_rss_mb(),
+                # the panel and force include the mirrored fluid's load beyond the y = 0
+                # plane; a run file from before the engine had it has no such attribute
+                "mirrored_loads": bool(ds.attrs.get("symmetry_planes", ""))})
     gauge = str(ds.gauge.values[0])
     row["gauge"] = gauge
     series = {f"pi{r:g}": ds.p_gauge.sel(gauge=gauge, ratio=r).values for r in DITCHING_RATIOS}
@@ -170,9 +174,9 @@ def plot_gauge_contact(ds: xr.Dataset, path: str) -> None:
     plt.close(fig)
 
 
-#: the run of the figure in docs/accuracy.md: the finest spacing run with the scene's tank
-#: (about 40 min on the 2-core machine)
-FIGURE_RUN = {"spacing": 0.02}
+#: the run of the figure in docs/accuracy.md: the scene's defaults (its tank, window and
+#: symmetry-plane loads) at 25 mm (about half an hour on the 2-core machine)
+FIGURE_RUN = {"spacing": 0.025}
 
 if __name__ == "__main__":                                          # pragma: no cover
     import sys

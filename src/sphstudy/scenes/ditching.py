@@ -22,11 +22,11 @@ class DitchingParams:
 
     The scene recommends ``plate.PLATE_SOLVER_DEFAULTS`` (correction ``riemann``, α = 0.1,
     no tension, slip walls; the reasons are given there).  The active window (water
-    frozen 1.25 L ahead of the spray root and 0.5 L behind the trailing edge) changed the
-    gauge, panel and force histories by at most 0.24 % of their peaks against the whole
-    tank at Δx = 20 mm in the earlier tank and halved the run time; in the tank below its
-    front is too close (1.4–1.8 % at Δx = 50 mm; 2 L ahead: 0.4–1.0 %) and is to be
-    re-chosen (docs/accuracy.md, "The active window").
+    frozen 2 L ahead of the spray root and 0.75 L behind the trailing edge) changes the
+    gauge, panel and force histories by at most 0.25 %, 0.33 % and 0.61 % of their peaks
+    against the whole tank at Δx = 50 mm, for 1.2 × less loop time; the earlier window
+    (1.25 L, 0.5 L), sized in the earlier tank, moved them by 1.4–1.8 % in this one
+    (docs/accuracy.md, "The active window").
     The tank (1.5 W of water beside the plate's side edge, 0.8 L deep) is one whose
     pressures at ξ = 0.25 a larger one (2 W, 1 L) moves by under 1 % at Δx = 25 mm (the
     vertical force by 3 %); the earlier 0.5 W × 0.3 L put the gauge peaks 7 % and the force
@@ -58,12 +58,12 @@ class DitchingParams:
                               hi=10.0)
     end_margin: float = spec(0.5, "run past the geometric wetting of the foremost gauge by "
                              "this fraction", lo=0.0, hi=10.0)
-    window_ahead: float = spec(1.25, "active window: water farther than this ahead of the "
+    window_ahead: float = spec(2.0, "active window: water farther than this ahead of the "
                                "spray root (the calm level's geometric intersection with "
                                "the plate), over L, is frozen until the root comes within "
                                "it (0: no window, the whole tank is computed)",
                                lo=0.0, hi=10.0)
-    window_behind: float = spec(0.5, "active window: water farther than this behind the "
+    window_behind: float = spec(0.75, "active window: water farther than this behind the "
                                 "trailing edge, over L, is frozen once the plate has left "
                                 "it (with window_ahead > 0)", lo=0.0, hi=10.0)
 
