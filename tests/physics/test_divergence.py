@@ -104,21 +104,31 @@ def test_the_resting_tank_trips_no_criterion():
 
 
 def test_work_of_the_moving_body_matches_its_load_times_velocity():
-    # the energy check integrates Σ m a_ib · v_b of the wall pairs every step; the body load
-    # is the exact reaction of those pair forces, so ∫ −F · V dt over the samples must agree
-    # up to the time quadrature (trapezoid at 50 µs against per-step sums: measured 0.16 %)
+    # the energy check integrates Σ m a_ib · v_b of the wall pairs every step; the body's
+    # load from this water is the exact reaction of those pair forces, so ∫ −F · V dt over
+    # the samples must agree up to the time quadrature (trapezoid at 50 µs against per-step
+    # sums: measured 0.16 %).  The half model's body also carries the mirrored water's load
+    # (its symmetry plane), which is work on the water beyond the plane, not on this water:
+    # the balance holds for the load without it, and the load with it does more work
     from sphstudy.config import make_run_config
+    from sphstudy.numerics.integrate import evaluate_loads
     from sphstudy.scenes import build_scene
     cfg = make_run_config("wedge2d", {"spacing": 0.02, "correction": "rusanov",
                                       "progress": False})
     sim = Simulation(build_scene(cfg.scene, cfg.params, cfg.solver),
                      cfg.solver)
+    own = sim.prm._replace(sym_on=np.zeros_like(sim.prm.sym_on))
     times = np.linspace(0.0, 0.012, 241)
-    power = [0.0]
+    power = [[0.0, 0.0]]
     for t in times[1:]:
         sim.advance_to(t)
-        power.append(float(-sim.bodies.force[0] @ sim.bodies.vel[0]))
+        both = float(-sim.bodies.force[0] @ sim.bodies.vel[0])
+        evaluate_loads(sim.fluid, sim.boundary, sim.bodies, sim.grid, own)
+        power.append([float(-sim.bodies.force[0] @ sim.bodies.vel[0]), both])
+        evaluate_loads(sim.fluid, sim.boundary, sim.bodies, sim.grid, sim.prm)
     power = np.array(power)
-    work = float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(times)))
+    work, work_mirrored = np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(times)[:, None],
+                                 axis=0)
     assert work > 100.0                                  # the wedge is well into the water
     assert sim.bodies.work_in[0] == pytest.approx(work, rel=0.01)
+    assert work_mirrored > 1.001 * work
