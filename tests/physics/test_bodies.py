@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from sphstudy.config import SolverConfig
+from sphstudy.evidence import symmetry_column_share
 from sphstudy.scenes.base import Motion
 from sphstudy.solver import Simulation
 
@@ -49,8 +50,6 @@ def test_half_model_body_carries_the_load_of_the_mirrored_fluid(dim):
     # so 1e-4 of the largest particle load.  Without the mirrored fluid (the plane not
     # declared), the column next to the plane carries 75 % of its load, the share the
     # kernel sums give (evidence.symmetry_column_share: 0.743 in 2D, 0.750 in 3D).
-    from sphstudy.evidence import symmetry_column_share
-
     ax = dim - 2
     full_local, full = _box_loads(dim, half=False)
     index = {tuple(np.round(q, 9)): i for i, q in enumerate(full_local)}

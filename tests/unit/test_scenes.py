@@ -1,11 +1,15 @@
 """Scene builders: pure, validated, and writing the output contract."""
 
+import dataclasses
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import sphstudy
 from sphstudy.config import ConfigError, make_run_config
-from sphstudy.scenes import SCENES, build_scene
+from sphstudy.scenes import SCENES, SymmetryPlane, build_scene
+from sphstudy.solver import make_params
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))
@@ -159,7 +163,6 @@ def test_half_models_declare_their_symmetry_planes_where_the_water_ends(source, 
     # a declared plane is what the body loads are mirrored across (numerics/walls.py): it
     # must be the face of the half model, the water and the body Δx/2 or more inside it
     # and the plane's wall particles beyond it; a full model declares none
-    from pathlib import Path
     if source.endswith(".yaml"):
         source = str(Path(__file__).parents[2] / source)
     cfg = make_run_config(source, overrides)
@@ -178,11 +181,6 @@ def test_half_models_declare_their_symmetry_planes_where_the_water_ends(source, 
 
 
 def test_a_symmetry_plane_must_lie_on_a_horizontal_axis_once():
-    import dataclasses
-
-    from sphstudy.scenes import SymmetryPlane
-    from sphstudy.solver import make_params
-
     cfg = make_run_config("wedge2d", {"spacing": "0.02"})
     sc = build_scene("wedge2d", cfg.params, cfg.solver)
     prm = make_params(sc, cfg.solver)
