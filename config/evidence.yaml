@@ -17,7 +17,7 @@ wedge_ladder:
   - {corrections: [delta], spacings: [0.003]}
   - {corrections: [rusanov], spacings: [0.003, 0.0025, 0.002, 0.0015]}
   - {corrections: [rusanov], rusanov_eps: 1.0, spacings: [0.004, 0.003, 0.0025, 0.002, 0.0015]}
-  - {corrections: [riemann], spacings: [0.01, 0.008, 0.006, 0.004, 0.003],
+  - {corrections: [riemann], spacings: [0.01, 0.008, 0.006, 0.004, 0.003, 0.002],
      rates: [20000, 19990, 20010]}
 
 # the still 2D tank (H = 1 m, 20 sqrt(H/g)), particles over H (hydrostatic_ladder.csv)
