@@ -119,6 +119,14 @@ class SolverConfig:
                                 "across an air gap inside the kernel is not yet in contact "
                                 "(free-surface clamp); 0: off",
                                 lo=0.0, hi=0.99)
+    # 0.95: between the first row of a free surface (σ ≈ 0.75, 0.82 in a corner, at
+    # h = 1.5 Δx) and the second (0.99); docs/accuracy.md, "The mean excess over the ideal
+    # gauge"
+    surface_reset: float = spec(0.0, "kernel support Σ V W (fluid and walls) below which a "
+                                "fluid particle is on the free surface: after every step "
+                                "its pressure is bounded by ρ0 g 2h, the most a surface at "
+                                "rest holds within the kernel's reach; 0: off",
+                                lo=0.0, hi=0.99)
     riemann_walls: bool = spec(False, "riemann only: walls and bodies through the same "
                                "limited Riemann interface as fluid pairs, posed along the "
                                "wall's normal against a mirrored state (velocity 2 v_wall − "

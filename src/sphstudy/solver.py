@@ -122,6 +122,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         dom_lo=np.array(scene.domain_lo, dtype=np.float64),
         dom_hi=np.array(scene.domain_hi, dtype=np.float64),
         reorder_every=int(cfg.reorder_every), surface_clamp=float(cfg.surface_clamp),
+        surface_reset=float(cfg.surface_reset),
         riemann_walls=int(bool(cfg.riemann_walls)),
         window_body=-1 if scene.window is None else int(scene.window.body),
         window_behind=0.0 if scene.window is None else float(scene.window.behind),

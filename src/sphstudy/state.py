@@ -51,7 +51,8 @@ class Fluid(NamedTuple):
         the wall surface, → 1 inside the wall.
     support : (n,) Σ_j V_j W_ij over fluid neighbours j (self included) at the last
         evaluation; with wall_sum the particle's kernel support, ≈ 1 when full.  Only
-        formed when the free-surface clamp is on (``Params.surface_clamp``), else 0.
+        formed when the free-surface clamp or reset is on (``Params.surface_clamp``,
+        ``Params.surface_reset``), else 0.
     wall_power : (n,) W/kg, Σ_b a_ib · v_b: power of the moving walls' and bodies'
         forces on the particle per unit mass (energy check).
     vel_half, rho_half : half-step scratch of the integrator.
@@ -293,6 +294,9 @@ class Params(NamedTuple):
     # the free-surface clamp (numerics/surface.py): the kernel support Σ V W below which
     # walls and bodies do not compress a fluid particle (0: off)
     surface_clamp: float
+    # the free-surface reset (numerics/surface.py): the kernel support Σ V W below which a
+    # fluid particle is on the free surface and its pressure is bounded by ρ0 g 2h (0: off)
+    surface_reset: float
     # riemann: 1 if wall pairs pass through the limited Riemann interface too, posed along
     # the wall's normal (numerics/corrections.py, pair_dissipation), else 0
     riemann_walls: int

@@ -21,11 +21,13 @@ T_GATE = np.linspace(1.0, 2.5, 7)      # Martin & Moyce times of the gate-correc
 CORRECTED = [c for c in CORRECTION_NAMES if c != "none"]   # every correction of the table
 #: the dam-break variants: every correction, particle shifting with the two schemes it is
 #: meant to combine with (δ+-SPH; Riemann SPH with shifting), and the free-surface clamp
-#: (numerics/surface.py) and the walls through the Riemann interface with Riemann SPH
+#: and the free-surface reset (numerics/surface.py) and the walls through the Riemann
+#: interface with Riemann SPH
 VARIANTS = {**{c: {"correction": c} for c in CORRECTION_NAMES},
             "delta+shifting": {"correction": "delta", "shifting": 2.0},
             "riemann+shifting": {"correction": "riemann", "shifting": 2.0},
             "riemann+clamp": {"correction": "riemann", "surface_clamp": 0.9},
+            "riemann+reset": {"correction": "riemann", "surface_reset": 0.95},
             "riemann+walls": {"correction": "riemann", "riemann_walls": True}}
 
 
@@ -73,7 +75,7 @@ def test_correction_cuts_noise_and_keeps_the_front(dam_breaks, corr):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("corr", [*CORRECTED, "delta+shifting", "riemann+clamp",
-                                  "riemann+walls"])
+                                  "riemann+reset", "riemann+walls"])
 def test_hydrostatic_tank_with_correction(corr):
     # same criteria as the engine core: 1 % below 3h, 0.2 % of ρ g H above; measured
     # shepard 0.55 % / 0.09 %, delta 0.84 % / 0.1 %, rusanov < 0.8 % / 0.19 % (δ-SPH and

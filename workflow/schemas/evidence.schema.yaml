@@ -32,6 +32,7 @@ $defs:
       tank_depth: {type: number, exclusiveMinimum: 0}
       end_time: {type: number, exclusiveMinimum: 0}
       surface_clamp: {type: number, minimum: 0, exclusiveMaximum: 1}
+      surface_reset: {type: number, minimum: 0, exclusiveMaximum: 1}
       riemann_walls: {type: boolean}
       rates: {$ref: "#/$defs/positive_list", description: sample rates (wedge_spread), Hz}
 properties:

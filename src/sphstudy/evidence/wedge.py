@@ -78,6 +78,7 @@ def wedge_scene_check(correction: str, *, threads: int, **overrides) -> dict:
     row = {"correction": correction, "rusanov_eps": eps,
            "series": series_name(correction, eps),
            "surface_clamp": float(settings.get("surface_clamp") or 0.0),
+           "surface_reset": float(settings.get("surface_reset") or 0.0),
            "riemann_walls": bool(settings.get("riemann_walls") or False),
            "spacing_m": float(ds.attrs["spacing"]),
            "tank_half_width": params["tank_half_width"], "tank_depth": params["tank_depth"],

@@ -25,6 +25,7 @@ from .neighbors import build_cell_list, gather, gather_rows
 from .pairs import pack_fluid
 from .rates import fluid_rates_2d, fluid_rates_3d
 from .shifting import shift_due, shift_particles
+from .surface import free_surface_reset
 from .walls import boundary_forces, wall_state
 from .window import update_window
 
@@ -225,7 +226,8 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
     The step is: the active window (:func:`~.window.update_window`) → fluid predictor →
     body poses (if any move) → neighbours, EOS,
     walls, pair forces → body loads (every step for dynamic bodies, on the last
-    step for recording) → fluid and body correctors → the correction's periodic step
+    step for recording) → fluid and body correctors → the free-surface reset, if on
+    (:func:`~.surface.free_surface_reset`) → the correction's periodic step
     (:func:`~.corrections.periodic_correction`) → particle shifting, if on and due
     (:func:`~.shifting.shift_due`, :func:`~.shifting.shift_particles`) → checks.  The last step is
     shortened to land on t_end, so samples are taken at exact times (no
@@ -258,6 +260,8 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             f.pos, f.vel, f.vel_half, f.acc, f.rho, f.rho_half, f.drho, f.mass, f.wall_sum,
             f.wall_power, f.active, dt, prm)
         bd.work_in[0] += pw * dt
+        if prm.surface_reset > 0.0:
+            free_surface_reset(f.rho, f.support, f.wall_sum, f.mass, f.active, prm)
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
         periodic_correction(f, b, grid, prm, scratch, step0 + steps + 1)

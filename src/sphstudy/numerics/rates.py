@@ -2,8 +2,8 @@
 wall/body neighbours (the pair terms of :mod:`.pairs`, the wall side of :mod:`.walls`,
 the correction's diffusion term of :mod:`.corrections`), with gravity along −z; with
 particle shifting on, the same pair loop also forms the shifting sums (:mod:`.shifting`),
-and with the free-surface clamp on, the kernel support that limits the walls' share of
-the continuity equation (:mod:`.surface`).
+and with the free-surface clamp or reset on, the kernel support that limits the walls' share
+of the continuity equation or marks the free surface (:mod:`.surface`).
 
 The 2D and 3D sums are deliberate twins: written out per dimension, the pair loop keeps
 its coordinates in registers, which the dimension-generic loops elsewhere do not.
@@ -39,8 +39,9 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1, W/kg; the last two (V_j = m_j/ρ_j:
     the penetration check; a_ij · v_j: the power per unit fluid mass of the wall
     particles' forces, zero for fixed walls) are only formed when ``wall_pass``, except
-    Σ V_j W_ij, which the fluid pass forms too when the free-surface clamp is on
-    (``prm.surface_clamp``: the particle's kernel support, :mod:`.surface`).  If
+    Σ V_j W_ij, which the fluid pass forms too when the free-surface clamp or reset is on
+    (``prm.surface_clamp``, ``prm.surface_reset``: the particle's kernel support,
+    :mod:`.surface`).  If
     ``shift`` (a shift is due after this step), particle i's shifting sums go to row i of
     ``sg`` (``Fluid.shift_grad``):
     written by the fluid pass, the wall pass adds its ∇C and ∇·r.  With ``antuono``,
@@ -51,7 +52,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
-    support = prm.surface_clamp > 0.0
+    support = prm.surface_clamp > 0.0 or prm.surface_reset > 0.0
     un = 0.0
     sc0 = sc1 = dvr = q0 = q1 = g00 = g01 = g10 = g11 = 0.0
     gi0 = gi1 = gr = 0.0
@@ -143,7 +144,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
-    support = prm.surface_clamp > 0.0
+    support = prm.surface_clamp > 0.0 or prm.surface_reset > 0.0
     un = 0.0
     sc0 = sc1 = sc2 = dvr = q0 = q1 = q2 = 0.0
     gi0 = gi1 = gi2 = gr = 0.0
@@ -263,8 +264,9 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
                    wall_power, shift_grad, grad_rho, active):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
     wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check), support =
-    Σ_j V_j W_ij over the fluid neighbours (0 unless the free-surface clamp is on: then the
-    walls compress a particle only in full support, :mod:`.surface`) and
+    Σ_j V_j W_ij over the fluid neighbours (0 unless the free-surface clamp or reset is on:
+    walls compress a particle only in full support, or a cut support marks the free
+    surface, :mod:`.surface`) and
     wall_power = Σ_b a_ib · v_b (W/kg), the power of the moving walls' forces on the
     particle per unit mass (energy check), and, if ``shift`` (a shift is due after this
     step, :func:`~.shifting.shift_due`), the particle's shifting sums into shift_grad
