@@ -50,6 +50,7 @@ wedge_spread:
   - {correction: delta, end_time: 0.02, rates: [20000, 19990, 20010]}
   - {correction: antuono, end_time: 0.02, rates: [20000, 19990, 20010]}
   - {correction: riemann, riemann_walls: true, end_time: 0.02, rates: [20000, 19990, 20010]}
+  - {correction: riemann, surface_reset: 0.95, end_time: 0.02, rates: [20000, 19990, 20010]}
 
 # the 2D Smiley plate (b/s = 25 and 35, to 50 ms) perturbed by its sample rate: what the
 # plates' default correction rests on (plate_spread.csv)
@@ -72,6 +73,8 @@ wedge_angles:
   - {deadrise: 45, velocities: [3.0], gravity: 0.0}
   - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
   - {deadrise: 30, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
+  - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010], surface_reset: 0.95}
+  - {deadrise: 30, velocities: [3.0], rates: [20000], surface_reset: 0.95}
 
 # where the wedge's pressure peak runs against Wagner's c(t) (wedge_root.csv)
 wedge_root:

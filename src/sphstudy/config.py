@@ -124,8 +124,9 @@ class SolverConfig:
     # gauge"
     surface_reset: float = spec(0.0, "kernel support Σ V W (fluid and walls) below which a "
                                 "fluid particle is on the free surface: after every step "
-                                "its pressure is bounded by ρ0 g 2h, the most a surface at "
-                                "rest holds within the kernel's reach; 0: off",
+                                "its pressure is kept within [0, ρ0 g 2h]: no tension, and no "
+                                "more than a surface at rest holds within the kernel's "
+                                "reach; 0: off",
                                 lo=0.0, hi=0.99)
     riemann_walls: bool = spec(False, "riemann only: walls and bodies through the same "
                                "limited Riemann interface as fluid pairs, posed along the "

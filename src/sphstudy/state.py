@@ -295,7 +295,7 @@ class Params(NamedTuple):
     # walls and bodies do not compress a fluid particle (0: off)
     surface_clamp: float
     # the free-surface reset (numerics/surface.py): the kernel support Σ V W below which a
-    # fluid particle is on the free surface and its pressure is bounded by ρ0 g 2h (0: off)
+    # fluid particle is on the free surface and its pressure is kept in [0, ρ0 g 2h] (0: off)
     surface_reset: float
     # riemann: 1 if wall pairs pass through the limited Riemann interface too, posed along
     # the wall's normal (numerics/corrections.py, pair_dissipation), else 0

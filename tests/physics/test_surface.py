@@ -59,9 +59,12 @@ def test_the_reset_bounds_the_surface_rows_pressure_and_touches_nothing_else():
     p_row = np.array([tait_pressure(r, prm)[0] for r in rho[top]]) - prm.p0
     p_max = prm.rho0 * prm.g * 2.0 * prm.h
     cap = p_top > p_max                                   # the row's compressed ones
-    assert n == cap.sum() > 0
+    stretched = before[top] < prm.rho0                    # and its expanded ones
+    assert n == cap.sum() + stretched.sum() and cap.sum() > 0 and stretched.sum() > 0
     np.testing.assert_allclose(p_row[cap], p_max, rtol=1e-9)    # brought back to the bound
-    np.testing.assert_array_equal(rho[top][~cap], before[top][~cap])   # the others: kept
+    np.testing.assert_array_equal(rho[top][stretched], prm.rho0)   # no tension kept
+    keep = ~cap & ~stretched
+    np.testing.assert_array_equal(rho[top][keep], before[top][keep])   # the others: kept
     np.testing.assert_array_equal(rho[~top], before[~top])      # and nothing else changes
     np.testing.assert_array_equal(f.mass, mass)                 # the masses are never touched
     # frozen and retired particles are left as they are

@@ -114,6 +114,11 @@ properties:
         rates: {$ref: "#/$defs/positive_list", description: sample rates, Hz}
         gravity: {type: number, minimum: 0, description: "m/s², default the solver's"}
         riemann_walls: {type: boolean, description: walls through the Riemann interface}
+        surface_reset:
+          type: number
+          minimum: 0
+          exclusiveMaximum: 1
+          description: the free-surface reset's support threshold (0, off)
   wedge_ringing:
     type: array
     items:

@@ -95,6 +95,8 @@ def plan(grids: dict) -> list[EvidenceRun]:
                     extra["gravity"] = float(g["gravity"])
                 if g.get("riemann_walls"):
                     extra["riemann_walls"] = True
+                if g.get("surface_reset"):
+                    extra["surface_reset"] = float(g["surface_reset"])
                 add("wedge_angles", deadrise=float(g["deadrise"]), velocity=float(v), **extra)
     for g in grids.get("wedge_root", []):
         for dx in g["spacings"]:

@@ -21,13 +21,14 @@ limited: the fluid's own compression, and so the still water's hydrostatic state
 untouched, and a wall never adds expansion.
 
 The reset (``prm.surface_reset`` = σ_fs): the dynamic free-surface condition on the particles
-whose support the surface cuts.  Such a particle lies within 2h of the surface, where a
-free surface at rest holds at most the hydrostatic pressure of that depth:
+whose support the surface cuts.  Such a particle lies within 2h of the surface, which holds
+no tension and, at rest, at most the hydrostatic pressure of that depth:
 
-  ρ_i ← min(ρ_i, ρ(p0 + ρ0 g 2h))  where σ_i < σ_fs, after every step,
+  ρ_i ← min(max(ρ_i, ρ0), ρ(p0 + ρ0 g 2h))  where σ_i < σ_fs, after every step,
 
-so p_i ≤ ρ0 g 2h there (p_i ≤ 0 without gravity).  A still surface row (p = ρ0 g Δx/2) is
-untouched; a compressed one is brought back to the pressure the surface can hold.  It is
+so 0 ≤ p_i − p0 ≤ ρ0 g 2h there (p_i = p0 without gravity).  A still surface row
+(p = ρ0 g Δx/2) is untouched; a compressed one is brought back to the pressure the
+surface can hold, and a stretched one keeps no memory of its expansion.  It is
 the free-surface particles' p = 0 of MPS (particle number density below β n0, β = 0.97;
 Koshizuka & Oka 1996, Nucl. Sci. Eng. 123) and of incompressible SPH (ρ* < 0.99 ρ0; Shao &
 Lo 2003, Adv. Water Resour. 26), as a bound on the weakly compressible density rather than
@@ -58,16 +59,16 @@ def wall_compression(rate, support, prm):
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def free_surface_reset(rho, support, wall_sum, mass, active, prm):
-    """Bound ρ_i (kg/m³) by ρ(p0 + ρ0 g 2h), so p_i ≤ ρ0 g 2h (Pa), on every fluid
-    particle whose kernel support σ_i = ``support`` + ``wall_sum`` (1, of the step's
-    evaluation) is below prm.surface_reset; frozen (``active`` 0) and retired (``mass`` 0)
-    particles are left as they are.  Returns the number of particles whose density it
-    lowered."""
+    """Clip ρ_i (kg/m³) to [ρ0, ρ(p0 + ρ0 g 2h)], so 0 ≤ p_i − p0 ≤ ρ0 g 2h (Pa), on
+    every fluid particle whose kernel support σ_i = ``support`` + ``wall_sum`` (1, of the
+    step's evaluation) is below prm.surface_reset; frozen (``active`` 0) and retired
+    (``mass`` 0) particles are left as they are.  Returns the number of particles whose
+    density it changed."""
     rho_cap = tait_density(prm.p0 + prm.rho0 * prm.g * 2.0 * prm.h, prm)
     n = 0
     for i in prange(rho.shape[0]):
-        if (active[i] != 0 and mass[i] > 0.0 and rho[i] > rho_cap
+        if (active[i] != 0 and mass[i] > 0.0 and (rho[i] > rho_cap or rho[i] < prm.rho0)
                 and support[i] + wall_sum[i] < prm.surface_reset):
-            rho[i] = rho_cap
+            rho[i] = min(max(rho[i], prm.rho0), rho_cap)
             n += 1
     return n
