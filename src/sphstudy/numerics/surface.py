@@ -38,8 +38,8 @@ water's own convergence compress a surface row, and nothing relieves it: the row
 neighbours (air) exert no pressure on it, so a surface row driven into slower water ahead
 (the wedge's jet root, before the face meets it) carries several hundred kPa that a real
 free surface cannot hold.  σ_fs = 0.95 lies between the first row (0.75, in a corner
-0.82) and the second (0.99).  Measured on the 10° wedge in docs/accuracy.md, "The mean
-excess over the ideal gauge".
+0.82) and the second (0.99).  What it does to the wedges' peaks, and why it is not a
+default: docs/accuracy.md, "The free-surface reset".
 """
 
 from numba import njit, prange
