@@ -51,7 +51,8 @@ wedge_spread:
   - {correction: antuono, end_time: 0.02, rates: [20000, 19990, 20010]}
   - {correction: riemann, riemann_walls: true, end_time: 0.02, rates: [20000, 19990, 20010]}
   - {correction: riemann, surface_reset: 0.95, end_time: 0.02, rates: [20000, 19990, 20010]}
-  - {correction: riemann, surface_reset: 0.95, spacing: 0.002, end_time: 0.02, rates: [20000]}
+  - {correction: riemann, surface_reset: 0.95, spacing: 0.002, end_time: 0.02,
+     rates: [20000, 19990, 20010]}
 
 # the 2D Smiley plate (b/s = 25 and 35, to 50 ms) perturbed by its sample rate: what the
 # plates' default correction rests on (plate_spread.csv)
