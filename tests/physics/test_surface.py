@@ -1,8 +1,8 @@
 """The free surface through the kernel support (numerics/surface.py): where the support
 thresholds fall on a still tank's lattice; the clamp's limit and what it is for, the wedge's
 contact arriving when the face reaches the water, not through a cushion of air earlier; the
-reset's p = 0 on the surface row and what it is for, the wedge's surface row ahead of the
-jet root no longer carrying a pressure the free surface cannot hold.  The still tank and the
+reset's bound on the surface row's pressure, [0, ρ0 g 2h], and what it is for, the wedge's
+surface row ahead of the jet root no longer carrying a pressure the free surface cannot hold.  The still tank and the
 dam break with the clamp or the reset on run with the corrections' checks in
 test_corrections.py.
 """
