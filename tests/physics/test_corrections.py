@@ -140,6 +140,36 @@ def test_none_is_bitwise_the_engine_before_corrections():
     assert digest in GOLDEN_DIGESTS
 
 
+@pytest.mark.parametrize("correction", ["none", "riemann"])
+def test_dissipation_acts_on_approaching_pairs_only(correction):
+    """The pair term evaluates Π_ij for every pair with v_ij·r_ij clipped at 0 (no branch on
+    its sign): a receding pair and a particle's own (r = 0, v_ij = 0) get exactly the
+    pressure term −m_j (p_i/ρ_i² + p_j/ρ_j²) F and μ = 0, finite also where riemann's
+    ΔU = −v_ij·r_ij/|r_ij| is 0/0; an approaching pair gets Monaghan's Π (plus riemann's
+    jump) — exact equalities, since adding an exact 0 rounds nothing."""
+    from sphstudy.numerics.corrections import riemann_dissipation
+    from sphstudy.numerics.pairs import monaghan_viscosity, pair_momentum_continuity
+    from sphstudy.numerics.smoothing import wendland_c2_gradient_factor
+    prm = simulation("dam_break", spacing=0.05, correction=correction).prm
+    rho_i, rho_j, pr_i, pr_j, c_i, c_j, m = 1001.0, 999.0, 2e-3, 3e-3, 50.0, 49.0, 2.5
+    for r in (0.0, 0.5 * prm.h, 1.5 * prm.h):
+        f = wendland_c2_gradient_factor(r, prm.h, prm.alpha_d)
+        for vr in ((0.0, 0.3 * r) if r > 0 else (0.0,)):
+            cm, dc, mu, ff = pair_momentum_continuity(r * r, vr, rho_i, rho_j, pr_i, pr_j, c_i,
+                                                      c_j, m, prm.alpha, prm, False, 0.0)
+            assert (cm, mu, ff) == (-m * (pr_i + pr_j) * f, 0.0, f)
+            assert dc == m * f * vr
+    r, vr = 0.5 * prm.h, -0.3 * 0.5 * prm.h
+    mu = prm.h * vr / (r * r + prm.eta2)
+    visc = monaghan_viscosity(mu, rho_i, rho_j, c_i, c_j, prm.alpha, prm)
+    if correction == "riemann":
+        visc += riemann_dissipation(r, vr, rho_i, rho_j, c_i, c_j)
+    cm, _, mu_out, f = pair_momentum_continuity(r * r, vr, rho_i, rho_j, pr_i, pr_j, c_i, c_j,
+                                                m, prm.alpha, prm, False, 0.0)
+    assert visc > 0.0 and mu_out == -mu > 0.0
+    assert cm == pytest.approx(-m * (pr_i + pr_j + visc) * f, rel=1e-14)
+
+
 def test_riemann_dissipation_is_the_limited_acoustic_jump():
     """Zhang, Hu & Adams (2017): Π = Z̄ β ΔU / (ρ_i ρ_j), β = min(3 ΔU / c̄, 1), ΔU the
     approach speed along the pair axis: quadratic in ΔU for weak compression, the full

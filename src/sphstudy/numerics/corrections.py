@@ -138,7 +138,9 @@ def riemann_dissipation(r, vr, rho_i, rho_j, cs_i, cs_j):
     limiter of Zhang, Hu & Adams (2017, J. Comput. Phys. 335), for an approaching pair:
     :func:`riemann_jump_dissipation` of ΔU = U_L − U_R = −v_ij·r_ij / |r_ij| = −vr / r > 0
     (m/s), the axis from i to j."""
-    return riemann_jump_dissipation(-vr / r, rho_i, rho_j, cs_i, cs_j)
+    # + 1e-300 changes no r > 1e-284 m, and a particle's own pair (r = 0, vr = 0: the pair
+    # loops evaluate every pair, vr clipped at 0) gets ΔU = 0, not 0/0
+    return riemann_jump_dissipation(-vr / (r + 1e-300), rho_i, rho_j, cs_i, cs_j)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

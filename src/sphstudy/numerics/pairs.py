@@ -69,13 +69,14 @@ def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, 
     """
     r = math.sqrt(r2)
     f = wendland_c2_gradient_factor(r, prm.h, prm.alpha_d)
-    visc = 0.0
-    mu = 0.0
-    if vr < 0.0:
-        mu = prm.h * vr / (r2 + prm.eta2)
-        visc = pair_dissipation(prm, wall_pair, monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j,
-                                                                   alpha, prm),
-                                r, vr, rho_i, rho_j, cs_i, cs_j, un)
+    # Π_ij acts on approaching pairs only: evaluated for every pair with v_ij·r_ij clipped
+    # at 0 (a receding pair gets exactly 0), without a branch on its sign, which a
+    # disordered flow makes unpredictable
+    vneg = min(vr, 0.0)
+    mu = prm.h * vneg / (r2 + prm.eta2)
+    visc = pair_dissipation(prm, wall_pair, monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j,
+                                                               alpha, prm),
+                            r, vneg, rho_i, rho_j, cs_i, cs_j, un)
     dc = m_j * f * vr
     cm = -m_j * (pr_i + pr_j + visc) * f
     return cm, dc, -mu, f
