@@ -10,8 +10,9 @@ compile time and the start-up of a second CLI process (cache hit) are timed in
 fresh processes.
 
 The feature costs (a moving body, gauges, each correction, particle shifting, 3D
-against 2D) are measured against the same bare scene, so that "skip what a scene does
-not need" is a number.
+against 2D) are measured against the same bare scene, each after 0.02 s of flow (a column
+at rest hides what a dissipation term costs), so that "skip what a scene does not need" is
+a number.
 
 A whole run as a user starts it (``sphstudy run`` in a fresh process) is timed for the 2D
 scene and for a 3D dam break the size of PySPH's dam_break_3d example, set-up and sampling
@@ -132,11 +133,20 @@ def hydrostatic(dimension: int, spacing: float) -> Simulation:
                       cfg.solver)
 
 
+#: simulated time (s) each dam-break variant flows before it is timed: the column at rest
+#: is a lattice with v_ij·r_ij = 0 in every pair, where the branches of the pair loop are
+#: all predicted and a dissipation term that acts on approaching pairs only costs nothing;
+#: after 0.02 s (about 1 000 steps) the collapsing column's pairs approach and recede at
+#: random (docs/accuracy.md, "The sign of v_ij·r_ij")
+FLOW_TIME = 0.02
+
+
 def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     """Cost per fluid particle-step of each optional feature against the bare dam break
     (2 threads, interleaved rounds, best batch): a moving body; the body plus 10 gauges
     × 7 Π sampled at 20 kHz with contact pressures; each correction; and a 3D against a
-    2D still tank of about the same particle count (also per pair interaction)."""
+    2D still tank of about the same particle count (also per pair interaction).  The dam
+    break's variants are timed after :data:`FLOW_TIME` of flow."""
     import dataclasses
     spacing = base.scene.spacing
     # every variant starts fresh from the same initial state and is advanced alike, so
@@ -161,8 +171,8 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     sims["hydrostatic_2d"] = hydrostatic(2, 0.005)
     sims["hydrostatic_3d"] = hydrostatic(3, 1.0 / 34)     # 34³ = 39 304 particles
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
-    for sim in sims.values():
-        sim.advance_to(sim.t + 1e-4)
+    for key, sim in sims.items():
+        sim.advance_to(sim.t + (1e-4 if key.startswith("hydrostatic") else FLOW_TIME))
     per = {key: [] for key in sims}
     for _ in range(rounds):
         for key, sim in sims.items():
@@ -222,35 +232,49 @@ WHOLE_RUNS = {
 }
 
 
+#: whole runs of each case, alternated: on this shared host one run's wall time scatters
+#: by ±20 % from minute to minute, so the median is reported, with every run's time
+WHOLE_RUN_REPEATS = 3
+
+
 def whole_runs(pysph: str | None) -> dict:
     """``sphstudy run`` as a user starts it (fresh process, numba cache warm), to a short
-    end time: fluid particle-steps per second of the whole run (set-up, sampling and
-    writing included) and of the time loop alone.  With ``pysph`` (the path of PySPH's
-    ``pysph`` command) the 3D case is also run with PySPH's dam_break_3d example, OpenMP,
-    same end time, output off: its particle-steps/s from its own "Run took" time."""
+    end time, :data:`WHOLE_RUN_REPEATS` times each, alternating the cases: fluid
+    particle-steps per second of the median whole run (set-up, sampling and writing
+    included) and of its time loop alone, and every run's wall time.  With ``pysph`` (the
+    path of PySPH's ``pysph`` command) the 3D case is also run with PySPH's dam_break_3d
+    example, OpenMP, same end time, output off: its particle-steps/s from its own "Run
+    took" time."""
     import xarray as xr
     out = {}
+    runs: dict[str, list] = {name: [] for name in WHOLE_RUNS}
     with tempfile.TemporaryDirectory() as tmp:
-        for name, (sets, end) in WHOLE_RUNS.items():
-            nc = Path(tmp) / f"{name}.nc"
-            cmd = [sys.executable, "-m", "sphstudy.cli", "run", "dam_break", "--quiet",
-                   "--out", str(nc), "--set", f"end_time={end}", "--set", "threads=2"]
-            for kv in sets:
-                cmd += ["--set", kv]
-            t0 = time.perf_counter()
-            subprocess.run(cmd, check=True, capture_output=True)
-            process_s = time.perf_counter() - t0
-            with xr.open_dataset(nc) as ds:
-                a = dict(ds.attrs)
+        for _ in range(WHOLE_RUN_REPEATS):
+            for name, (sets, end) in WHOLE_RUNS.items():
+                nc = Path(tmp) / f"{name}.nc"
+                cmd = [sys.executable, "-m", "sphstudy.cli", "run", "dam_break", "--quiet",
+                       "--out", str(nc), "--set", f"end_time={end}", "--set", "threads=2"]
+                for kv in sets:
+                    cmd += ["--set", kv]
+                t0 = time.perf_counter()
+                subprocess.run(cmd, check=True, capture_output=True)
+                process_s = time.perf_counter() - t0
+                with xr.open_dataset(nc) as ds:
+                    runs[name].append({**dict(ds.attrs), "process_s": process_s})
+        for name, (_, end) in WHOLE_RUNS.items():
+            rs = sorted(runs[name], key=lambda a: float(a["wall_time_s"]))
+            a = rs[len(rs) // 2]
             n, steps = int(a["n_fluid"]), int(a["steps"])
             out[name] = {"n_fluid": n, "n_wall": int(a["n_wall"]), "steps": steps,
-                         "end_time_s": end, "process_s": process_s,
+                         "end_time_s": end, "runs": len(rs), "process_s": a["process_s"],
                          "wall_time_s": float(a["wall_time_s"]),
                          "loop_time_s": float(a["loop_time_s"]),
+                         "wall_times_s": [float(r["wall_time_s"]) for r in rs],
                          "particle_steps_per_s": n * steps / float(a["wall_time_s"]),
                          "loop_particle_steps_per_s": n * steps / float(a["loop_time_s"])}
-            print(f"whole run {name}: {n} fluid, {steps} steps, {a['wall_time_s']:.1f} s "
-                  f"({a['loop_time_s']:.1f} s in the loop): "
+            print(f"whole run {name}: {n} fluid, {steps} steps, median of {len(rs)} "
+                  f"{a['wall_time_s']:.1f} s ({a['loop_time_s']:.1f} s in the loop; all: "
+                  + ", ".join(f"{float(r['wall_time_s']):.1f}" for r in rs) + " s): "
                   f"{out[name]['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s")
         if pysph:
             out["pysph_dam_break_3d"] = pysph_dam_break_3d(pysph, WHOLE_RUNS["dam_break_3d"][1],
