@@ -153,8 +153,8 @@ def riemann_jump_dissipation(du, rho_i, rho_j, cs_i, cs_j):
     Π_ij = 2 (p* − p̄) / (ρ_i ρ_j) = Z̄ β ΔU / (ρ_i ρ_j).
     """
     c = 0.5 * (cs_i + cs_j)
-    beta = min(RIEMANN_LIMITER * du / c, 1.0)
-    return 0.5 * (rho_i + rho_j) * c * beta * du / (rho_i * rho_j)
+    # c̄ β = min(η ΔU, c̄): one division fewer per pair
+    return 0.5 * (rho_i + rho_j) * min(RIEMANN_LIMITER * du, c) * du / (rho_i * rho_j)
 
 
 #: smallest eigenvalue of the renormalisation matrix below which ⟨∇ρ⟩^L falls back to the
