@@ -197,6 +197,9 @@ def test_riemann_dissipation_is_the_limited_acoustic_jump():
         pytest.approx(7.0 + 4 * weak, rel=1e-12))
     assert pair_dissipation(walls, True, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == 7.0
     assert pair_dissipation(walls, True, 7.0, r, -0.1 * r, rho, rho, c, c, 0.1) == 7.0
+    # a pair that recedes along its axis (the pair loops pass v_ij·r_ij clipped at 0) gets
+    # nothing, even where the fluid approaches the wall along its normal
+    assert pair_dissipation(walls, True, 0.0, r, 0.0, rho, rho, c, c, -0.1) == 0.0
     assert pair_dissipation(walls, False, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == (
         pytest.approx(7.0 + weak))
     # it is a riemann option: with another correction the walls keep their α alone

@@ -127,7 +127,9 @@ def pair_dissipation(prm, wall_pair, monaghan, r, vr, rho_i, rho_j, cs_i, cs_j, 
     if prm.correction == CORRECTION_RIEMANN:
         if not wall_pair:
             return monaghan + riemann_dissipation(r, vr, rho_i, rho_j, cs_i, cs_j)
-        if prm.riemann_walls and un < 0.0:
+        # vr < 0: an approaching pair only, as between fluid particles (the pair loops call
+        # this for every pair, with vr clipped at 0)
+        if prm.riemann_walls and un < 0.0 and vr < 0.0:
             return monaghan + riemann_jump_dissipation(-2.0 * un, rho_i, rho_j, cs_i, cs_j)
     return monaghan
 
