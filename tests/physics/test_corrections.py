@@ -183,29 +183,53 @@ def test_riemann_dissipation_is_the_limited_acoustic_jump():
     strong = riemann_dissipation(r, -40.0 * r, rho, rho, c, c)        # 3 ΔU > c: β = 1
     assert strong == pytest.approx(c * 40.0 / rho, rel=1e-12)
     prm = simulation("dam_break", spacing=0.05, correction="riemann").prm
-    assert pair_dissipation(prm, False, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == (
-        pytest.approx(7.0 + weak))
-    assert pair_dissipation(prm, True, 7.0, r, -0.1 * r, rho, rho, c, c, -0.1) == 7.0
+
+    def dissipation(p, wall_pair, vr, un, visc=7.0):
+        # Monaghan's share visc / ρ̄ = 7.0 exactly (7000 / 1000)
+        return pair_dissipation(p, wall_pair, visc * rho, rho, r, r * r, vr, rho, rho, c, c, un)
+
+    assert dissipation(prm, False, -0.1 * r, 0.0) == pytest.approx(7.0 + weak, rel=1e-14)
+    assert dissipation(prm, True, -0.1 * r, -0.1) == 7.0
     other = simulation("dam_break", spacing=0.05, correction="rusanov").prm
-    assert pair_dissipation(other, False, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == 7.0
+    assert dissipation(other, False, -0.1 * r, 0.0) == 7.0
     # walls through the same interface, posed along the wall's normal against the mirrored
     # state (velocity 2 v_w − v_i): approaching the wall at 0.1 m/s is a jump of 0.2 m/s,
     # 4 × the fluid pair's dissipation in weak compression; sliding along it (un = 0) or
     # leaving it (un > 0) adds nothing, whatever the pair axis; fluid pairs are unchanged
     walls = simulation("dam_break", spacing=0.05, correction="riemann", riemann_walls=True).prm
-    assert pair_dissipation(walls, True, 7.0, r, -0.1 * r, rho, rho, c, c, -0.1) == (
-        pytest.approx(7.0 + 4 * weak, rel=1e-12))
-    assert pair_dissipation(walls, True, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == 7.0
-    assert pair_dissipation(walls, True, 7.0, r, -0.1 * r, rho, rho, c, c, 0.1) == 7.0
+    assert dissipation(walls, True, -0.1 * r, -0.1) == pytest.approx(7.0 + 4 * weak, rel=1e-12)
+    assert dissipation(walls, True, -0.1 * r, 0.0) == 7.0
+    assert dissipation(walls, True, -0.1 * r, 0.1) == 7.0
     # a pair that recedes along its axis (the pair loops pass v_ij·r_ij clipped at 0) gets
     # nothing, even where the fluid approaches the wall along its normal
-    assert pair_dissipation(walls, True, 0.0, r, 0.0, rho, rho, c, c, -0.1) == 0.0
-    assert pair_dissipation(walls, False, 7.0, r, -0.1 * r, rho, rho, c, c, 0.0) == (
-        pytest.approx(7.0 + weak))
+    assert dissipation(walls, True, 0.0, -0.1, visc=0.0) == 0.0
+    assert dissipation(walls, False, -0.1 * r, 0.0) == pytest.approx(7.0 + weak, rel=1e-14)
     # it is a riemann option: with another correction the walls keep their α alone
-    assert pair_dissipation(simulation("dam_break", spacing=0.05, correction="rusanov",
-                                       riemann_walls=True).prm,
-                            True, 7.0, r, -0.1 * r, rho, rho, c, c, -0.1) == 7.0
+    assert dissipation(simulation("dam_break", spacing=0.05, correction="rusanov",
+                                  riemann_walls=True).prm, True, -0.1 * r, -0.1) == 7.0
+
+
+def test_riemann_over_one_denominator_is_the_sum_of_its_terms():
+    """The pair loops form Monaghan's Π plus the Riemann jump over one denominator
+    (riemann_viscous_dissipation): the same value as the two terms apart, to round-off
+    (1e-13: a few ulps of each of the dozen operations), in weak and strong compression, for
+    unequal densities and sound speeds and with or without viscosity; and exactly 0 for a
+    particle's own pair (r = 0) and for a receding pair (vr clipped at 0, no viscosity)."""
+    from sphstudy.numerics.corrections import riemann_dissipation, riemann_viscous_dissipation
+    rho_i, rho_j, c_i, c_j = 1012.0, 996.0, 52.0, 48.5
+    rho_bar = 0.5 * (rho_i + rho_j)
+    for r in (1e-4, 0.004, 0.02):
+        for du in (1e-3, 0.4, 30.0):             # 3 ΔU ≪ c̄, ≈ c̄ / 40, > c̄
+            for visc in (0.0, 3.7, 250.0):
+                vr = -du * r
+                separate = visc / rho_bar + riemann_dissipation(r, vr, rho_i, rho_j, c_i, c_j)
+                one = riemann_viscous_dissipation(visc, rho_bar, r, r * r, vr, rho_i, rho_j,
+                                                  c_i, c_j)
+                assert one == pytest.approx(separate, rel=1e-13)
+    assert riemann_viscous_dissipation(0.0, rho_bar, 0.0, 0.0, 0.0, rho_i, rho_j, c_i,
+                                       c_j) == 0.0
+    assert riemann_viscous_dissipation(0.0, rho_bar, 0.01, 1e-4, 0.0, rho_i, rho_j, c_i,
+                                       c_j) == 0.0
 
 
 def test_wall_normals_point_from_the_walls_into_the_water():

@@ -11,7 +11,8 @@ hooks, so the pair loops and the time loop never name a correction:
   :func:`density_gradient`);
 * a change of an approaching pair's dissipation Π_ij in the momentum equation
   (:func:`pair_dissipation`): ``riemann`` adds the limited Riemann pressure
-  (:func:`riemann_dissipation`) between fluid particles;
+  (:func:`riemann_dissipation`, in the pair loops :func:`riemann_viscous_dissipation`)
+  between fluid particles;
 * a periodic re-initialisation after a step (:func:`periodic_correction`): ``shepard``.
 
 A new correction adds its code to the table and its branch here.
@@ -107,31 +108,56 @@ def diffusion_rate(prm, total, rho_i, cs_i):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def pair_dissipation(prm, wall_pair, monaghan, r, vr, rho_i, rho_j, cs_i, cs_j, un):
-    """Π_ij (m⁵/(kg s²)) of an approaching pair under the active correction: ``monaghan``
-    (the artificial viscosity with the pair's α), plus for ``riemann`` the limited Riemann
-    pressure (:func:`riemann_dissipation`) between fluid particles and, with
+def pair_dissipation(prm, wall_pair, visc, rho_bar, r, r2, vr, rho_i, rho_j, cs_i, cs_j, un):
+    """Π_ij (m⁵/(kg s²)) of an approaching pair under the active correction: Monaghan's
+    artificial viscosity visc / ρ̄ (``visc`` = −α c̄ μ_ij + β μ_ij² with the pair's α,
+    m²/s², ``rho_bar`` = ρ̄ = (ρ_i + ρ_j)/2), plus for ``riemann`` the limited Riemann
+    pressure (:func:`riemann_dissipation`, both over one denominator,
+    :func:`riemann_viscous_dissipation`) between fluid particles and, with
     ``prm.riemann_walls``, across walls.
 
-    Inputs: the pair's distance r (m), vr = v_ij · r_ij (m²/s, negative), densities
-    (kg/m³) and sound speeds (m/s); ``wall_pair`` tells fluid–wall pairs (whose forces the
-    walls feel through the same function) from fluid–fluid ones.  Across a wall the
-    Riemann problem is posed along the wall's normal n_w against the wall's mirrored
-    state (Zhang et al. 2017, §3.3): the wall's pressure is the fluid's extrapolated one
-    (Adami et al. 2012, already in ρ_j, c_j) and its velocity 2 v_w − v_i, so the jump is
-    ΔU = −2 un, un = (v_i − v_w) · n_w (m/s), where the fluid approaches the wall (un < 0),
-    and nothing where it slides along it or leaves.  The resulting pressure acts through
-    the pair's kernel gradient like the wall's pressure itself.  Without
+    Inputs: the pair's distance r (m) and its square r2 (m²), vr = v_ij · r_ij (m²/s,
+    negative), densities (kg/m³) and sound speeds (m/s); ``wall_pair`` tells fluid–wall
+    pairs (whose forces the walls feel through the same function) from fluid–fluid ones.
+    Across a wall the Riemann problem is posed along the wall's normal n_w against the
+    wall's mirrored state (Zhang et al. 2017, §3.3): the wall's pressure is the fluid's
+    extrapolated one (Adami et al. 2012, already in ρ_j, c_j) and its velocity 2 v_w − v_i,
+    so the jump is ΔU = −2 un, un = (v_i − v_w) · n_w (m/s), where the fluid approaches the
+    wall (un < 0), and nothing where it slides along it or leaves.  The resulting pressure
+    acts through the pair's kernel gradient like the wall's pressure itself.  Without
     ``riemann_walls`` wall pairs keep the wall's α only.
     """
     if prm.correction == CORRECTION_RIEMANN:
         if not wall_pair:
-            return monaghan + riemann_dissipation(r, vr, rho_i, rho_j, cs_i, cs_j)
+            return riemann_viscous_dissipation(visc, rho_bar, r, r2, vr, rho_i, rho_j, cs_i,
+                                               cs_j)
         # vr < 0: an approaching pair only, as between fluid particles (the pair loops call
         # this for every pair, with vr clipped at 0)
         if prm.riemann_walls and un < 0.0 and vr < 0.0:
-            return monaghan + riemann_jump_dissipation(-2.0 * un, rho_i, rho_j, cs_i, cs_j)
-    return monaghan
+            return visc / rho_bar + riemann_jump_dissipation(-2.0 * un, rho_i, rho_j, cs_i,
+                                                             cs_j)
+    return visc / rho_bar
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def riemann_viscous_dissipation(visc, rho_bar, r, r2, vr, rho_i, rho_j, cs_i, cs_j):
+    """Monaghan's visc / ρ̄ plus :func:`riemann_dissipation` (m⁵/(kg s²)), with one division
+    instead of three.
+
+    With ΔU = −vr / r ≥ 0, the limited jump's c̄ β ΔU = min(η ΔU, c̄) ΔU = min(η vr²,
+    −c̄ vr r) / r², so
+
+      Π_ij = [visc ρ_i ρ_j r² + ρ̄² min(η vr², −c̄ vr r)] / (ρ̄ ρ_i ρ_j r²),
+
+    the same value as the sum of the two terms up to round-off.  The 1e-300 in the
+    denominator (against ρ̄ ρ_i ρ_j r² ≈ 1e9 r² kg³/m⁷) rounds nothing for r > 1e-150 m and
+    gives a particle's own pair (r = 0, vr = 0, visc = 0: the pair loops evaluate every
+    pair, vr clipped at 0) exactly 0, not 0/0.
+    """
+    c = 0.5 * (cs_i + cs_j)
+    rr = rho_i * rho_j
+    jump = rho_bar * rho_bar * min(RIEMANN_LIMITER * vr * vr, -c * vr * r)
+    return (visc * rr * r2 + jump) / (rho_bar * rr * r2 + 1e-300)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -45,10 +45,17 @@ def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def monaghan_numerator(mu, cs_i, cs_j, alpha, prm):
+    """Numerator −α c̄ μ_ij + β μ_ij² (m²/s²) of Monaghan & Gingold's (1983) Π_ij;
+    μ_ij (m/s, negative)."""
+    return -alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j, alpha, prm):
     """Monaghan & Gingold (1983) artificial viscosity of an approaching pair,
     Π_ij = (−α c̄ μ_ij + β μ_ij²) / ρ̄ (m⁵/(kg s²)); μ_ij (m/s, negative)."""
-    return (-alpha * 0.5 * (cs_i + cs_j) * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j))
+    return monaghan_numerator(mu, cs_i, cs_j, alpha, prm) / (0.5 * (rho_i + rho_j))
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -74,9 +81,10 @@ def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, 
     # disordered flow makes unpredictable
     vneg = min(vr, 0.0)
     mu = prm.h * vneg / (r2 + prm.eta2)
-    visc = pair_dissipation(prm, wall_pair, monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j,
-                                                               alpha, prm),
-                            r, vneg, rho_i, rho_j, cs_i, cs_j, un)
+    # Monaghan's Π_ij = numerator / ρ̄, divided there: riemann adds its jump over the same
+    # denominator (one division per pair for both)
+    visc = pair_dissipation(prm, wall_pair, monaghan_numerator(mu, cs_i, cs_j, alpha, prm),
+                            0.5 * (rho_i + rho_j), r, r2, vneg, rho_i, rho_j, cs_i, cs_j, un)
     dc = m_j * f * vr
     cm = -m_j * (pr_i + pr_j + visc) * f
     return cm, dc, -mu, f
