@@ -5,6 +5,8 @@ Noise metric: spatial RMS of p_i − ⟨p⟩_i over particles in the bulk (p > 2
 on the dam break at T = t √(2g/a) = 2.55.
 """
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -106,38 +108,32 @@ def test_bad_correction_settings(key, value, field):
         make_run_config("dam_break", {key: value})
 
 
-#: the compiler the golden state was recorded with: results are bitwise reproducible for a
-#: given numba/llvmlite pair (stable counting sort, exact reductions), not across pairs
-GOLDEN_COMPILER = {"numba": "0.68.1", "llvmlite": "0.50.0"}
-#: the golden state's digests: recorded with the engine of b06c2b3 on the development VM
-#: of the earlier sessions, and with the engine of f3d71e9 on an AMD EPYC host (same
-#: compiler; numba compiles for the host CPU, so one host's bits are not another's)
-GOLDEN_DIGESTS = {"283fc19009af461e3c3948e7a4eca7835f3377779106e563bbb3df3070f960a3",
-                  "4f3074d849145701d5299b4bbedac80fe725beb5cb61fb2e040f460691189078"}
+#: the dam break's state (Δx = 12.5 mm, t = 0.05 s, 602 steps, correction "none", particles
+#: by id) as the engine of commit b06c2b3 computed it, before any correction code existed:
+#: recorded on an AMD EPYC host with numba 0.68.1 / llvmlite 0.50.0, where that engine and
+#: every later one up to 0661e7a gave it bitwise (SHA-256 of pos and ρ 283fc190…)
+NONE_REFERENCE = Path(__file__).parent / "data" / "dam_break_none_b06c2b3.npz"
 
 
-def test_none_is_bitwise_the_engine_before_corrections():
-    """The dam break (Δx = 12.5 mm) to t = 0.05 s with correction "none" hashes to the value
-    recorded with the engine of commit b06c2b3, before any correction code existed.
+def test_none_is_the_engine_before_corrections():
+    """The dam break (Δx = 12.5 mm) to t = 0.05 s with correction "none" is the state the
+    engine of commit b06c2b3 computed, before any correction code existed, to round-off:
+    every position within 1e-11 m (1e-9 Δx) and every density within 1e-8 kg/m³ (1e-11 ρ0).
 
-    Results do not depend on the thread count (stable counting sort, exact min/max
-    reductions) but can on the compiler: the hash is checked for the numba and llvmlite
-    releases it was recorded with (GOLDEN_COMPILER), and the skip says which differ, and on
-    the host CPU (GOLDEN_DIGESTS holds one digest per host it was recorded on).
+    Round-off alone — the kernel's constant factors grouped otherwise, another CPU's or
+    compiler's instruction selection — moved them by 7.6e-15 m and 5.0e-12 kg/m³ over the
+    602 steps (measured when 1/h and −5 α_D/h² were taken out of the pair loop), so the
+    bounds leave three orders for other hosts.  A correction leaking into "none" does not
+    fit them: ``rusanov`` at ε = 1e-6 or ``delta`` at δ = 1e-6 moved the state by
+    1.6e-6 / 3.6e-6 m and 1.1e-3 / 2.6e-3 kg/m³.
     """
-    import hashlib
-
-    import llvmlite
-    import numba
-    found = {"numba": numba.__version__, "llvmlite": llvmlite.__version__}
-    if found != GOLDEN_COMPILER:
-        pytest.skip(f"golden hash recorded with {GOLDEN_COMPILER}, this is {found}")
+    ref = np.load(NONE_REFERENCE)
     sim = simulation("dam_break", spacing=0.0125)
     sim.advance_to(0.05)
     f = sim.fluid
-    digest = hashlib.sha256(sim.by_id(f.pos).tobytes() + sim.by_id(f.rho).tobytes()).hexdigest()
     assert sim.steps == 602
-    assert digest in GOLDEN_DIGESTS
+    assert np.abs(sim.by_id(f.pos) - ref["pos"]).max() < 1e-11
+    assert np.abs(sim.by_id(f.rho) - ref["rho"]).max() < 1e-8
 
 
 @pytest.mark.parametrize("correction", ["none", "riemann"])

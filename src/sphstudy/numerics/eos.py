@@ -71,7 +71,7 @@ def tait_density_array(p_rel, *, rho0: float, B: float, gamma: float):
 
     The same formula, evaluated by numpy for the initial states and the cavitation
     density: numpy's vectorised power rounds differently from the kernels' scalar pow
-    in the last bit (for about one input in twenty), and the engine's recorded golden
-    state was made with this one.
+    in the last bit (for about one input in twenty), and the engine's recorded reference
+    state (``tests/physics/data``) was made with this one.
     """
     return rho0 * np.maximum(1.0 + p_rel / B, 1e-3) ** (1.0 / gamma)
