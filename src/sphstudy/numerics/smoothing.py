@@ -22,7 +22,8 @@ def wendland_c2_alpha(h, dim):
 @njit(cache=True, error_model="numpy", inline="always")
 def wendland_c2(r, h, alpha_d):
     """Kernel value W(r) = α_D (1 − q/2)⁴ (2q + 1) for q = r/h < 2, else 0 (1/m^dim)."""
-    q = r / h
+    # r × (1/h): 1/h is loop-invariant in the pair loops, which then multiply, not divide
+    q = r * (1.0 / h)
     if q >= 2.0:
         return 0.0
     w = 1.0 - 0.5 * q
@@ -33,8 +34,10 @@ def wendland_c2(r, h, alpha_d):
 @njit(cache=True, error_model="numpy", inline="always")
 def wendland_c2_gradient_factor(r, h, alpha_d):
     """F(r) such that ∇_i W_ij = F r_ij, F = −5 α_D (1 − q/2)³ / h² (1/m^(dim+2))."""
-    q = r / h
+    # the constants grouped so that 1/h and −5 α_D / h² are loop-invariant: no division
+    # per pair (the order of the products changes the last bit of F, not the kernel)
+    q = r * (1.0 / h)
     if q >= 2.0:
         return 0.0
     w = 1.0 - 0.5 * q
-    return -5.0 * alpha_d * w * w * w / (h * h)
+    return (-5.0 * alpha_d / (h * h)) * (w * w * w)
