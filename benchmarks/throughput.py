@@ -2,8 +2,8 @@
 
 Scene: 1 m × 2 m water column in a 4 m × 4 m tank, Δx = 0.007 m (40 898 fluid
 particles), h = 1.3 Δx (≈ 20 neighbours, as PySPH's stock dam break).  After a
-warm-up the time loop runs batches of a fixed number of steps at 1 and 2
-threads; the best batch is reported (the machine is shared, so the best is
+warm-up and 0.02 s of flow the time loop runs batches of a fixed number of steps at 1
+and 2 threads; the best batch is reported (the machine is shared, so the best is
 the least disturbed) together with the median.  A size ladder (≈15k, 60k,
 240k) checks that the cost per particle-step does not grow with N.  Cold
 compile time and the start-up of a second CLI process (cache hit) are timed in
@@ -143,8 +143,10 @@ FLOW_TIME = 0.02
 
 def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     """Cost per fluid particle-step of each optional feature against the bare dam break
-    (2 threads, interleaved rounds, best batch): a moving body; the body plus 10 gauges
-    × 7 Π sampled at 20 kHz with contact pressures; each correction; and a 3D against a
+    (2 threads, interleaved rounds; the median over rounds of each round's ratio to the
+    reference, with its quartiles, and the best batch's ns per particle-step): a moving
+    body; the body plus 10 gauges × 7 Π sampled at 20 kHz with contact pressures; each
+    correction; and a 3D against a
     2D still tank of about the same particle count (also per pair interaction).  The dam
     break's variants are timed after :data:`FLOW_TIME` of flow."""
     import dataclasses
@@ -179,16 +181,36 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
             per[key].append(time_sampled(sim, steps, 20000.0) if key == "body_gauges"
                             else time_batch(sim, steps))
     ns = {key: min(v) / sims[key].scene.n_fluid * 1e9 for key, v in per.items()}
+
+    def paired(key: str, ref: str) -> tuple[float, list[float]]:
+        # each round's batch against the reference's batch of the same round, seconds
+        # apart: a slow spell of the shared host falls on both, where the best batches of
+        # the two may come from different spells (features.json of 2026-12-20: riemann
+        # +42.9 % by the best batches, riemann_walls on top of it −5 %)
+        ratio = (np.array(per[key]) / np.array(per[ref])
+                 * sims[ref].scene.n_fluid / sims[key].scene.n_fluid) - 1.0
+        return float(np.median(ratio)), [float(q) for q in np.percentile(ratio, [25, 75])]
+
+    extra = {key: paired(key, "bare") for key in ("body", "body_gauges", *corrections)}
+    every = {corr: paired(f"{corr}+shifting", corr) for corr in shifted}
+    every_step = {corr: paired(f"{corr}+shifting_every_step", corr) for corr in shifted}
+    walls = paired("riemann+walls", "riemann")
     out = {"spacing": spacing, "gauges": 10, "ratios": 7, "sample_rate_hz": 20000.0,
+           "rounds": rounds, "steps_per_batch": steps,
            "ns_per_particle_step": ns,
-           "extra_cost": {key: ns[key] / ns["bare"] - 1.0
-                          for key in ("body", "body_gauges", *corrections)},
+           "extra_cost_method": "median over rounds of the batch's time per fluid "
+                                "particle-step over its reference's in the same round, minus "
+                                "1; quartiles beside it",
+           "extra_cost": {key: v[0] for key, v in extra.items()},
+           "extra_cost_quartiles": {key: v[1] for key, v in extra.items()},
            "shifting_every": sims["delta+shifting"].cfg.shifting_every,
-           "shifting_extra_cost": {corr: ns[f"{corr}+shifting"] / ns[corr] - 1.0
-                                   for corr in shifted},
-           "shifting_every_step_extra_cost": {
-               corr: ns[f"{corr}+shifting_every_step"] / ns[corr] - 1.0 for corr in shifted},
-           "riemann_walls_extra_cost": ns["riemann+walls"] / ns["riemann"] - 1.0}
+           "shifting_extra_cost": {corr: v[0] for corr, v in every.items()},
+           "shifting_extra_cost_quartiles": {corr: v[1] for corr, v in every.items()},
+           "shifting_every_step_extra_cost": {corr: v[0] for corr, v in every_step.items()},
+           "shifting_every_step_extra_cost_quartiles": {corr: v[1]
+                                                        for corr, v in every_step.items()},
+           "riemann_walls_extra_cost": walls[0],
+           "riemann_walls_extra_cost_quartiles": walls[1]}
     nb2, nb3 = mean_neighbours(sims["hydrostatic_2d"]), mean_neighbours(sims["hydrostatic_3d"])
     out["dimension"] = {"n_fluid_2d": sims["hydrostatic_2d"].scene.n_fluid,
                         "n_fluid_3d": sims["hydrostatic_3d"].scene.n_fluid,
@@ -197,6 +219,12 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
                         / ns["hydrostatic_2d"],
                         "ns_per_pair_2d": ns["hydrostatic_2d"] / nb2,
                         "ns_per_pair_3d": ns["hydrostatic_3d"] / nb3}
+    # the same ratio per pair as the median of the rounds' paired ratios (the best batches
+    # of the two tanks may fall in different spells of the shared host)
+    pair, pair_q = paired("hydrostatic_3d", "hydrostatic_2d")
+    out["dimension"]["pair_cost_ratio_3d_2d"] = (1.0 + pair) * nb2 / nb3
+    out["dimension"]["pair_cost_ratio_3d_2d_quartiles"] = [(1.0 + q) * nb2 / nb3
+                                                           for q in pair_q]
     return out
 
 
@@ -312,8 +340,11 @@ def pysph_dam_break_3d(pysph: str, end: float, tmp: Path) -> dict:
 
 def print_features(fc: dict) -> None:
     """The feature costs, one line each."""
-    print("extra cost per fluid particle-step against the bare dam break: "
-          + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["extra_cost"].items()))
+    q = fc["extra_cost_quartiles"]
+    print("extra cost per fluid particle-step against the bare dam break (median of the "
+          "rounds' ratios, quartiles): " + ", ".join(
+              f"{k} {v * 100:+.1f} % ({q[k][0] * 100:+.1f} … {q[k][1] * 100:+.1f})"
+              for k, v in fc["extra_cost"].items()))
     print(f"particle shifting (every {fc['shifting_every']} steps) on top of its scheme: "
           + ", ".join(f"{k} {v * 100:+.1f} %" for k, v in fc["shifting_extra_cost"].items())
           + "; after every step: " + ", ".join(
@@ -323,7 +354,9 @@ def print_features(fc: dict) -> None:
     print(f"3D vs 2D still tank ({dm['n_fluid_3d']} / {dm['n_fluid_2d']} particles, "
           f"{dm['mean_neighbours_3d']:.0f} / {dm['mean_neighbours_2d']:.0f} neighbours): "
           f"{dm['cost_ratio_3d_2d_per_particle']:.2f}x per particle-step, "
-          f"{dm['ns_per_pair_3d']:.2f} / {dm['ns_per_pair_2d']:.2f} ns per pair")
+          f"{dm['ns_per_pair_3d']:.2f} / {dm['ns_per_pair_2d']:.2f} ns per pair (best batches); "
+          f"per pair {dm['pair_cost_ratio_3d_2d']:.2f}x (median of the rounds' ratios, quartiles "
+          + " … ".join(f"{q:.2f}" for q in dm["pair_cost_ratio_3d_2d_quartiles"]) + ")")
 
 
 def main() -> None:
@@ -340,7 +373,7 @@ def main() -> None:
     args = ap.parse_args()
     # batches of a multiple of 2, 3 and 4 steps, so that each holds the same number of
     # shifting steps at any period shifting_every ≤ 4
-    steps, batches = (12, 3) if args.quick else (36, 9)
+    steps, batches = (12, 3) if args.quick else (36, 15)
     result: dict = {"machine": {"cpu": platform.processor() or platform.machine(),
                                 "cores": os.cpu_count(), "numba": numba.__version__,
                                 "python": platform.python_version(),
@@ -367,7 +400,7 @@ def main() -> None:
           f"warm start (cache hit) {result['warm_start_s']:.1f} s")
 
     sim = build(0.007)
-    sim.advance_to(1e9, max_steps=20)                       # warm-up
+    sim.advance_to(FLOW_TIME)               # warm-up, and the column flowing (FLOW_TIME)
     nb = mean_neighbours(sim)
     n = sim.scene.n_fluid
     threads = {}
@@ -392,7 +425,7 @@ def main() -> None:
     rungs = {dx: build(dx) for dx in ([0.0116, 0.0058] if args.quick
                                       else [0.0116, 0.0058, 0.0029])}
     for s in rungs.values():
-        s.advance_to(1e9, max_steps=5)
+        s.advance_to(FLOW_TIME)
     timing = interleaved({dx: (s, 2) for dx, s in rungs.items()}, max(5, steps // 2), batches)
     ladder = []
     for dx, s in rungs.items():
