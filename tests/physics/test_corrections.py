@@ -110,8 +110,8 @@ def test_bad_correction_settings(key, value, field):
 
 #: the dam break's state (Δx = 12.5 mm, t = 0.05 s, 602 steps, correction "none", particles
 #: by id) as the engine of commit b06c2b3 computed it, before any correction code existed:
-#: recorded on an AMD EPYC host with numba 0.68.1 / llvmlite 0.50.0, where that engine and
-#: every later one up to 0661e7a gave it bitwise (SHA-256 of pos and ρ 283fc190…)
+#: saved with numba 0.68.1 / llvmlite 0.50.0 on a host where the engine up to 0661e7a gave
+#: it bitwise (its SHA-256 of pos and ρ, 283fc190…, is the digest recorded with b06c2b3)
 NONE_REFERENCE = Path(__file__).parent / "data" / "dam_break_none_b06c2b3.npz"
 
 
