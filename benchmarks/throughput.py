@@ -398,6 +398,10 @@ def main() -> None:
     result.update(fresh_process_times())
     print(f"cold start (compile) {result['cold_start_s']:.1f} s, "
           f"warm start (cache hit) {result['warm_start_s']:.1f} s")
+    # the whole runs (fresh processes) before this process runs any parallel loop: its
+    # OpenMP threads spin while idle (OMP_WAIT_POLICY=active) and would take the cores from
+    # the runs it starts (2026-12-20: 40.5 s for the 2D whole run against 13.3 s alone)
+    whole = whole_runs(args.pysph)
 
     sim = build(0.007)
     sim.advance_to(FLOW_TIME)               # warm-up, and the column flowing (FLOW_TIME)
@@ -438,7 +442,7 @@ def main() -> None:
     result["ladder"] = ladder
     result["ladder_spread"] = float(per.max() / per.min() - 1)
     print(f"ladder spread (max/min - 1): {result['ladder_spread'] * 100:.0f} %")
-    result["whole_run"] = whole_runs(args.pysph)
+    result["whole_run"] = whole
     result["date"] = time.strftime("%Y-%m-%d")
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")
