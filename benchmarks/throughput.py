@@ -146,8 +146,8 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     (2 threads, interleaved rounds; the median over rounds of each round's ratio to the
     reference, with its quartiles, and the best batch's ns per particle-step): a moving
     body; the body plus 10 gauges × 7 Π sampled at 20 kHz with contact pressures; each
-    correction; and a 3D against a
-    2D still tank of about the same particle count (also per pair interaction).  The dam
+    correction; and a 3D against a 2D still tank of about the same particle count (also
+    per pair interaction).  The dam
     break's variants are timed after :data:`FLOW_TIME` of flow."""
     import dataclasses
     spacing = base.scene.spacing
@@ -185,8 +185,7 @@ def feature_cost(base: Simulation, steps: int, rounds: int) -> dict:
     def paired(key: str, ref: str) -> tuple[float, list[float]]:
         # each round's batch against the reference's batch of the same round, seconds
         # apart: a slow spell of the shared host falls on both, where the best batches of
-        # the two may come from different spells (features.json of 2026-12-20: riemann
-        # +42.9 % by the best batches, riemann_walls on top of it −5 %)
+        # the two may come from different spells (docs/accuracy.md, "No division per pair")
         ratio = (np.array(per[key]) / np.array(per[ref])
                  * sims[ref].scene.n_fluid / sims[key].scene.n_fluid) - 1.0
         return float(np.median(ratio)), [float(q) for q in np.percentile(ratio, [25, 75])]
@@ -400,7 +399,7 @@ def main() -> None:
           f"warm start (cache hit) {result['warm_start_s']:.1f} s")
     # the whole runs (fresh processes) before this process runs any parallel loop: its
     # OpenMP threads spin while idle (OMP_WAIT_POLICY=active) and would take the cores from
-    # the runs it starts (2026-12-20: 40.5 s for the 2D whole run against 13.3 s alone)
+    # the runs it starts (docs/accuracy.md, "No division per pair")
     whole = whole_runs(args.pysph)
 
     sim = build(0.007)
