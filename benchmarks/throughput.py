@@ -16,7 +16,8 @@ a number.
 
 A whole run as a user starts it (``sphstudy run`` in a fresh process) is timed for the 2D
 scene and for a 3D dam break the size of PySPH's dam_break_3d example, set-up and sampling
-included, beside the time loop alone; with ``--pysph PATH`` that example itself runs too.
+included, beside the time loop alone; with ``--pysph PATH`` PySPH's dam_break_3d
+example runs too, at the same size (its dam_break_2d does not run at this size).
 
 Usage: python benchmarks/throughput.py [--quick] [--pysph PATH]
                                                   → benchmarks/results/throughput.json
@@ -269,9 +270,9 @@ def whole_runs(pysph: str | None) -> dict:
     end time, :data:`WHOLE_RUN_REPEATS` times each, alternating the cases: fluid
     particle-steps per second of the median whole run (set-up, sampling and writing
     included) and of its time loop alone, and every run's wall time.  With ``pysph`` (the
-    path of PySPH's ``pysph`` command) the 3D case is also run with PySPH's dam_break_3d
-    example, OpenMP, same end time, output off: its particle-steps/s from its own "Run
-    took" time."""
+    path of PySPH's ``pysph`` command) the cases of :data:`PYSPH_EXAMPLES` also run as
+    PySPH's example of that name, OpenMP, same end time, output off: its particle-steps/s
+    from its own "Run took" time."""
     import xarray as xr
     out = {}
     runs: dict[str, list] = {name: [] for name in WHOLE_RUNS}
@@ -304,27 +305,38 @@ def whole_runs(pysph: str | None) -> dict:
                   + ", ".join(f"{float(r['wall_time_s']):.1f}" for r in rs) + " s): "
                   f"{out[name]['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s")
         if pysph:
-            out["pysph_dam_break_3d"] = pysph_dam_break_3d(pysph, WHOLE_RUNS["dam_break_3d"][1],
-                                                           Path(tmp))
-            ours = out["dam_break_3d"]
-            ref = out["pysph_dam_break_3d"]
-            out["ratio_3d_particle_steps"] = (ours["particle_steps_per_s"]
-                                              / ref["particle_steps_per_s"])
-            out["ratio_3d_time_to_end"] = ref["run_s"] / ours["wall_time_s"]
-            print(f"PySPH dam_break_3d: {ref['n_fluid']} fluid, {ref['steps']} steps, "
-                  f"{ref['run_s']:.1f} s; ours/PySPH: {out['ratio_3d_particle_steps']:.2f}x "
-                  f"per particle-step, {out['ratio_3d_time_to_end']:.2f}x in time to the end")
+            for name in PYSPH_EXAMPLES:
+                ours, ref = out[name], pysph_dam_break(pysph, name, WHOLE_RUNS[name][1],
+                                                      Path(tmp))
+                out[f"pysph_{name}"] = ref
+                dim = name[-2:]
+                out[f"ratio_{dim}_particle_steps"] = (ours["particle_steps_per_s"]
+                                                      / ref["particle_steps_per_s"])
+                out[f"ratio_{dim}_time_to_end"] = ref["run_s"] / ours["wall_time_s"]
+                print(f"PySPH {name} ({ref['command']}): {ref['n_fluid']} fluid, "
+                      f"{ref['steps']} steps, {ref['run_s']:.1f} s; ours/PySPH: "
+                      f"{out[f'ratio_{dim}_particle_steps']:.2f}x per particle-step, "
+                      f"{out[f'ratio_{dim}_time_to_end']:.2f}x in time to the end")
     return out
 
 
-def pysph_dam_break_3d(pysph: str, end: float, tmp: Path) -> dict:
-    """PySPH's dam_break_3d to ``end`` (s) on 2 OpenMP threads: its run time ("Run took",
-    set-up and compilation excluded), steps (EPEC stage-1 calls) and particle counts."""
+#: PySPH 1.0b2's examples beside our whole runs, with their extra arguments.  Its
+#: dam_break_2d is left out: at our Δx = 0.007 m (and at 0.01 m) that example's state is NaN
+#: within 500 steps, with its adaptive or a fixed step of 0.125 h/c0 and the cell-indexing
+#: search; with its default linked list the NaN positions end in a segmentation fault.  It
+#: runs at its default 0.03 m (docs/accuracy.md, "Whole runs, and PySPH's 3D dam break").
+PYSPH_EXAMPLES = {"dam_break_3d": []}
+
+
+def pysph_dam_break(pysph: str, name: str, end: float, tmp: Path) -> dict:
+    """PySPH's example ``name`` (:data:`PYSPH_EXAMPLES`) to ``end`` (s) on 2 OpenMP threads:
+    its run time ("Run took", set-up and compilation excluded), steps (EPEC stage-1 calls)
+    and particle counts."""
     import csv
     import re
     env = {**os.environ, "OMP_NUM_THREADS": "2"}
-    cmd = [pysph, "run", "dam_break_3d", "--openmp", "--tf", str(end), "--disable-output",
-           "-d", str(tmp / "pysph")]
+    cmd = [pysph, "run", name, "--openmp", *PYSPH_EXAMPLES[name], "--tf", str(end),
+           "--disable-output", "-d", str(tmp / "pysph")]
     subprocess.run(cmd, env=env, check=True, capture_output=True)       # compiles
     run = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
     run_s = float(re.search(r"Run took: ([0-9.]+)", run.stdout).group(1))
