@@ -96,9 +96,9 @@ wedge_ringing:
 # beside (tank_side, over the plate width) and below (tank_depth, over L) the plate against
 # more of it, the scene's earlier tank (0.5, 0.3) among them, and the scene's tank (1.5,
 # 0.8) against a larger one, all with the earlier window (1.25 L ahead, 0.5 L behind); at
-# 20 mm the earlier and the scene's tank with it (the finest runs made, 33 min of loop);
-# then the scene's defaults (its tank and window) at 25 mm; the paper's fig. 6 figures are
-# in every row
+# 20 mm the earlier and the scene's tank with it; then the scene's defaults (its tank and
+# window) at 25 and 20 mm (the finest run made: 27 min of loop on 2 threads); the paper's
+# fig. 6 figures are in every row
 ditching:
   - {spacing: 0.025, tank_side: 0.25, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
   - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
@@ -113,6 +113,7 @@ ditching:
   - {spacing: 0.02, tank_side: 0.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
   - {spacing: 0.02, tank_side: 1.5, tank_depth: 0.8, window_ahead: 1.25, window_behind: 0.5}
   - {spacing: 0.025}
+  - {spacing: 0.02}
 
 # the stability stress map (stability.csv, stability.png): CFL against each axis
 stress:
