@@ -74,7 +74,9 @@ def pair_accelerations(ds: xr.Dataset, k: int, pick: np.ndarray) -> dict[str, np
     snapshot's fluid arrays) of snapshot ``k`` of run ``ds``, from its fluid and boundary
     particles (the boundary's extrapolated pressure, density and velocity as written),
     with the run's settings.  Masses: ρ0 Δx^dim for the fluid, ρ_w Δx^dim for boundary
-    particles (the engine's wall volumes on the lattice)."""
+    particles (the engine's wall volumes on the lattice).  A symmetry plane's mirrored
+    particles are not formed, so particles within 2h of such a plane lack their images
+    (the wedge's root is far from its plane)."""
     st = solver_settings(ds)
     dim = int(ds.attrs["dimension"])
     rho0 = float(ds.attrs["rho0"])
