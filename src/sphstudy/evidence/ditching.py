@@ -175,8 +175,8 @@ def plot_gauge_contact(ds: xr.Dataset, path: str) -> None:
 
 
 #: the run of the figure in docs/accuracy.md: the scene's defaults (its tank, window and
-#: symmetry-plane loads) at 25 mm (about half an hour on the 2-core machine)
-FIGURE_RUN = {"spacing": 0.025}
+#: symmetry-plane loads) at 17 mm, the finest run made (over an hour on the 2-core machine)
+FIGURE_RUN = {"spacing": 0.017}
 
 if __name__ == "__main__":                                          # pragma: no cover
     import sys
