@@ -58,13 +58,20 @@ def test_a_running_run_streams_its_samples_to_a_partial_file(tmp_path):
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     seen = []
     while proc.poll() is None:
-        if partial.exists():
-            try:
-                with xr.open_dataset(partial) as ds:
-                    seen.append((ds.sizes["time"], float(ds.time[-1]),
-                                 ds.sizes["snapshot_time"]))
-            except FileNotFoundError:          # renamed away between exists() and open
-                pass
+        try:
+            inode = partial.stat().st_ino
+            with xr.open_dataset(partial) as ds:
+                seen.append((ds.sizes["time"], float(ds.time[-1]),
+                             ds.sizes["snapshot_time"]))
+        except FileNotFoundError:              # not there yet, or removed at the end
+            pass
+        except OSError:
+            # netCDF-C opens the path twice (once for the magic number, then in HDF5):
+            # a rename or the final unlink between the two shows as an HDF error.  That
+            # is the reader's race, not a broken file; a file still there under the same
+            # inode that does not open is a broken file
+            if partial.exists() and partial.stat().st_ino == inode:
+                raise
         time.sleep(0.05)
     _, err = proc.communicate()
     assert proc.returncode == 0, err
