@@ -244,11 +244,15 @@ class Simulation:
         return p, s
 
     def contact_pressures(self) -> np.ndarray:
-        """(segments,) Pa: −(Σ force on the segment's particles) · n / area."""
+        """(segments,) Pa: −(Σ w_k F_k over the segment's particles) · n / area, w_k the
+        members' weights (1 where the segment has none)."""
         out = np.empty(len(self.scene.segments))
         for i, (seg, members) in enumerate(zip(self.scene.segments, self.segment_members)):
+            f = self.boundary.force[members]
+            if seg.weights is not None:
+                f = f * np.asarray(seg.weights, dtype=np.float64)[:, None]
             # exactly rounded (alignment-independent, hence bitwise reproducible)
-            force = np.array([math.fsum(col) for col in self.boundary.force[members].T])
+            force = np.array([math.fsum(col) for col in f.T])
             normal = self.to_world(seg.body, np.asarray(seg.normal, float), vector=True)[0]
             out[i] = -float(force @ normal) / seg.area
         return out

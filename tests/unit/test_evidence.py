@@ -223,6 +223,7 @@ def test_ditching_rows_repeat_and_their_comparisons_are_their_columns():
                                                   / row["pi2_raw_post_Pa"])
     assert row["force_peak_N"] > 0.0 and row["n_fluid"] > 0
     assert row["mirrored_loads"] is True                 # the scene declares its y = 0 plane
+    assert row["panel_area_m2"] == pytest.approx(0.0016 / 2)   # the paper's, half model
     plan = [r for r in evidence.plan(GRIDS) if r.experiment == "ditching"]
     assert {r.settings["spacing"] for r in plan} >= {0.025, 0.02}
 

@@ -111,9 +111,10 @@ def test_ditching_half_model_and_contact_panel():
     assert sc.fluid_pos[:, 1].min() > 0.0                 # half model: y ≥ 0 only
     assert np.any((sc.wall_pos[:, 1] < 0) & (sc.wall_pos[:, 2] > 0.1))  # symmetry wall rises
     (seg,) = sc.segments
-    # 40 mm panel at Δx = 20 mm: of the columns at x = 0.23, 0.25, 0.27 m only 0.25 lies
-    # inside, and one y ≥ 0 column of the half model; the area is that footprint, Δx²
-    assert seg.area == pytest.approx(0.02 ** 2) and seg.members.size == 3
+    # the 40 mm panel at Δx = 20 mm (columns at x = 0.23, 0.25, 0.27 m, one y ≥ 0 column
+    # of the half model, 3 layers): it covers half of the outer columns' footprints and
+    # all of the middle one's, so 9 members and the half model's 40 × 20 mm
+    assert seg.area == pytest.approx(0.0016 / 2, rel=1e-12) and seg.members.size == 9
     np.testing.assert_allclose(sc.gauges[0].position, [0.25, 0.0, 0.0])
     assert sc.u_max == pytest.approx(50.0 + 1.5 / np.tan(np.radians(10.0)))
 
@@ -126,16 +127,67 @@ def test_ditching_half_model_and_contact_panel():
 def test_contact_panel_area_is_the_footprint_of_its_member_columns(name, overrides):
     # p_contact is the members' force over this area, so a column counted twice or not at
     # all scales the panel's pressure by 2 or ½.  These spacings put the columns at
-    # (k + ½) Δx, where rounding to integers merged neighbouring columns
+    # (k + ½) Δx, where rounding to integers merged neighbouring columns.  The ditching
+    # plate's panels are overlap-weighted; its lattice panels are checked here directly
     cfg = make_run_config(name, overrides)
     sc = build_scene(name, cfg.params, cfg.solver)
     local = np.asarray(sc.bodies[0].local)
-    for seg in sc.segments:
+    segments = sc.segments
+    if name == "ditching3d":
+        from sphstudy.geometry import wall_layers
+        from sphstudy.scenes.plate import surface_segments
+        segments = surface_segments(sc.gauges, local, edge=0.04, spacing=sc.spacing,
+                                    layers=wall_layers(cfg.solver.h_factor * sc.spacing,
+                                                       sc.spacing))
+    for seg in segments:
         members = local[np.asarray(seg.members)]
         columns = {tuple(np.round(m[:-1], 9)) for m in members}
         assert seg.area == pytest.approx(len(columns) * sc.spacing ** (sc.dimension - 1))
         # every layer of each column is a member
         assert members.shape[0] == len(columns) * np.unique(np.round(members[:, -1], 9)).size
+
+
+@pytest.mark.parametrize("spacing", [0.05, 0.025, 0.02, 0.019, 0.018, 0.017, 0.015, 0.0067])
+def test_ditching_panel_keeps_the_papers_area_at_any_spacing(spacing):
+    # the paper's 1 600 mm² panel (half of it, 40 × 20 mm, in the half model), whatever
+    # the lattice: each column counts with the share of its footprint the panel covers.
+    # With centre membership it spanned 1 250 / 400 / 578 mm² at 25 / 20 / 17 mm.  The
+    # footprints tile the plate, so the area is exact to round-off (1e-12), and all
+    # layers of a column share its weight
+    cfg = make_run_config("ditching3d", {"spacing": str(spacing)})
+    sc = build_scene("ditching3d", cfg.params, cfg.solver)
+    (seg,) = sc.segments
+    assert seg.area == pytest.approx(0.0016 / 2, rel=1e-12)
+    w = np.asarray(seg.weights)
+    assert w.shape == seg.members.shape and np.all((w > 0.0) & (w <= 1.0 + 1e-12))
+    cols = np.round(np.asarray(sc.bodies[0].local)[seg.members, :2] / spacing, 6)
+    _, inverse, counts = np.unique(cols, axis=0, return_inverse=True, return_counts=True)
+    assert np.all(counts == counts[0])                      # every layer of every column
+    for k in range(counts.size):
+        np.testing.assert_allclose(w[inverse.ravel() == k], w[inverse.ravel() == k][0])
+
+
+def test_a_weighted_panel_under_uniform_pressure_reads_that_pressure():
+    # the invariant behind the weights: a pressure p on the plate's face puts p × (column
+    # footprint) on each column, summed over its layers; the panel's Σ w F over its area
+    # reads p, whatever share of each column it covers (here 0.4 × 0.4 of the 50 mm
+    # columns).  The wrong area or a weight counted per layer would read off by a factor
+    from sphstudy.config import make_run_config as mk
+    from sphstudy.solver import Simulation
+    cfg = mk("ditching3d", {"spacing": "0.05"})
+    sc = build_scene("ditching3d", cfg.params, cfg.solver)
+    sim = Simulation(sc, cfg.solver)
+    (seg,) = sc.segments
+    local = np.asarray(sc.bodies[0].local)
+    n_layers = np.unique(np.round(local[seg.members, 2] / 0.05, 6)).size
+    # the plate: L = 1 m along x, the half width 0.25 m along y
+    p = 2.5e5
+    footprint = (1.0 / np.unique(np.round(local[:, 0], 9)).size
+                 * 0.25 / np.unique(np.round(local[:, 1], 9)).size)
+    normal = sim.to_world(0, np.array([0.0, 0.0, -1.0]), vector=True)[0]
+    sim.boundary.force[:] = 0.0
+    sim.boundary.force[sim.segment_members[0]] = -p * footprint / n_layers * normal
+    assert sim.contact_pressures()[0] == pytest.approx(p, rel=1e-12)
 
 
 @pytest.mark.parametrize("name,overrides", [

@@ -42,7 +42,8 @@ def ditching_row(ds: xr.Dataset, *, threads: int) -> dict:
 
     Columns: the tank and window parameters, spacing (m), sample rate (Hz), particles,
     steps, wall and loop time (s), peak memory (MB), whether the body loads include the
-    mirrored fluid beyond the symmetry plane (``mirrored_loads``); for the first gauge position, its
+    mirrored fluid beyond the symmetry plane (``mirrored_loads``); the contact panel's area
+    (m², ``panel_area_m2``); for the first gauge position, its
     Π = 1 and 2 gauge and its contact panel, each raw and after CFC 1000: the peak (Pa),
     its time (s) and the mean from the peak to the end of the run (Pa, ``post``); the
     paper's three comparisons at Π = 2 (``gauge_over_contact`` peak ratio − 1,
@@ -66,6 +67,9 @@ def ditching_row(ds: xr.Dataset, *, threads: int) -> dict:
                 "mirrored_loads": bool(ds.attrs.get("symmetry_planes", ""))})
     gauge = str(ds.gauge.values[0])
     row["gauge"] = gauge
+    # the panel's area: 800 mm² (the paper's half panel) since the panels are
+    # overlap-weighted; the footprint of its member columns in earlier runs
+    row["panel_area_m2"] = float(ds.segment_area.sel(segment=gauge))
     series = {f"pi{r:g}": ds.p_gauge.sel(gauge=gauge, ratio=r).values for r in DITCHING_RATIOS}
     series["contact"] = ds.p_contact.sel(segment=gauge).values
     for name, p in series.items():

@@ -108,7 +108,10 @@ class SegmentSpec:
     body = −1: members index the fixed wall particles (``wall_pos``), center and
     normal are world vectors; else members index the body's ``local`` array and
     center/normal are in the body frame.  normal points out of the structure
-    into the fluid; area in m² (3D) or m (2D, per unit depth).
+    into the fluid; area in m² (3D) or m (2D, per unit depth).  ``weights`` (one per
+    member, in (0, 1]) is the share of each member's force that acts on the panel: the
+    fraction of its column's Δx footprint that the panel covers, so that a panel cut
+    across columns has its own area at any spacing; None counts every member whole.
     """
 
     name: str
@@ -117,6 +120,7 @@ class SegmentSpec:
     normal: np.ndarray
     area: float
     body: int = -1
+    weights: np.ndarray | None = None
 
 
 @dataclass(frozen=True, kw_only=True)

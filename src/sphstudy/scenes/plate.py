@@ -68,23 +68,60 @@ def surface_gauges(xis, length: float, dimension: int) -> tuple[GaugeSpec, ...]:
     return tuple(out)
 
 
+def _pitch(x: np.ndarray, spacing: float) -> float:
+    """The spacing (m) of a regular lattice's distinct coordinates ``x``; ``spacing``
+    where there is one only."""
+    n = np.unique(np.round(x / spacing, 6)).size
+    return float((x.max() - x.min()) / (n - 1)) if n > 1 else spacing
+
+
 def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
-                     spacing: float) -> tuple[SegmentSpec, ...]:
+                     spacing: float, overlap: bool = False) -> tuple[SegmentSpec, ...]:
     """Contact panels of edge ``edge`` (m) centred on each gauge of the lower surface.
 
-    Members are the body particles of the slab under the panel footprint (all
-    ``layers``) whose centres lie inside it, at least the nearest particle column.  The
-    area is the footprint the members cover (columns × Δx per axis): that is
-    the area their summed force acts on, and the nominal edge² (edge in 2D)
-    when the edge is a multiple of Δx.  On a symmetry plane (3D half model,
-    gauge at y = 0) only the y ≥ 0 half of the panel exists.
+    Members are body particles of the slab under the panel footprint (all ``layers``).
+    By default they are the particles whose centres lie inside it, at least the nearest
+    particle column, and the area is the footprint the members cover (columns × Δx per
+    axis): that is the area their summed force acts on, and the nominal edge² (edge in
+    2D) when the edge is a multiple of Δx; otherwise the panel's size and centre follow
+    the lattice.  With ``overlap`` a member is every particle whose column's Δx footprint
+    (Δx × Δx centred on it) the panel overlaps, weighted by the covered fraction
+    (:class:`~sphstudy.scenes.base.SegmentSpec`), and the area is the panel's own,
+    edge² where it lies on the plate, at any spacing.  On a symmetry plane (3D half
+    model, gauge at y = 0) only the y ≥ 0 half of the panel exists.
     """
     dim = local.shape[1]
     normal = np.zeros(dim)
     normal[-1] = -1.0
     near_face = local[:, -1] < layers * spacing
+    cell = spacing ** (dim - 1)
     out = []
     for g in gauges:
+        if overlap:
+            # covered fraction of each column's footprint, axis by axis: the length of
+            # [x − d/2, x + d/2] ∩ [g − e/2, g + e/2] over d, d the columns' pitch along
+            # the axis (the plate's edge over its whole number of columns, near Δx), so
+            # the footprints tile the plate
+            weight = near_face.astype(np.float64)
+            footprint = 1.0
+            for axis in range(dim - 1):
+                x = local[:, axis]
+                d = _pitch(x[near_face], spacing)
+                footprint *= d
+                lo = np.maximum(x - 0.5 * d, g.position[axis] - 0.5 * edge)
+                hi = np.minimum(x + 0.5 * d, g.position[axis] + 0.5 * edge)
+                weight *= np.clip(hi - lo, 0.0, None) / d
+            inside = weight > 1e-9
+            w = weight[inside]
+            # the area counts each column's weight once, not once per layer
+            _, first = np.unique(np.round(local[inside, :-1] / spacing, 6), axis=0,
+                                 return_index=True)
+            out.append(SegmentSpec(name=g.name, body=0,
+                                   members=frozen_array(np.flatnonzero(inside), np.int64),
+                                   center=g.position, normal=frozen_array(normal),
+                                   area=math.fsum(w[first]) * footprint,
+                                   weights=frozen_array(w)))
+            continue
         inside = near_face.copy()
         for axis in range(dim - 1):
             dist = np.abs(local[:, axis] - g.position[axis])
@@ -97,7 +134,7 @@ def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
         out.append(SegmentSpec(name=g.name, body=0, members=frozen_array(np.flatnonzero(inside),
                                                                          np.int64),
                                center=g.position, normal=frozen_array(normal),
-                               area=columns * spacing ** (dim - 1)))
+                               area=columns * cell))
     return tuple(out)
 
 
