@@ -97,8 +97,9 @@ wedge_ringing:
 # more of it, the scene's earlier tank (0.5, 0.3) among them, and the scene's tank (1.5,
 # 0.8) against a larger one, all with the earlier window (1.25 L ahead, 0.5 L behind); at
 # 20 mm the earlier and the scene's tank with it; then the scene's defaults (its tank and
-# window) at 25, 20 and 17 mm (27 and 80 min of loop on 2 threads: 20 mm is the finest run
-# that fits an hour here, 17 mm the finest made); the paper's fig. 6 figures are in every row
+# window) at 25, 20, 17 and 19 mm (27, 80 and 49 min of loop on 2 threads: 19 mm is the
+# finest run that fits an hour here, 17 mm the finest made; from 19 mm on the contact panel
+# is overlap-weighted, 800 mm² at any spacing); the paper's fig. 6 figures are in every row
 ditching:
   - {spacing: 0.025, tank_side: 0.25, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
   - {spacing: 0.025, tank_side: 0.5, tank_depth: 0.3, window_ahead: 1.25, window_behind: 0.5}
@@ -115,6 +116,7 @@ ditching:
   - {spacing: 0.025}
   - {spacing: 0.02}
   - {spacing: 0.017}
+  - {spacing: 0.019}
 
 # the stability stress map (stability.csv, stability.png): CFL against each axis
 stress:

@@ -159,7 +159,8 @@ def plot_gauge_contact(ds: xr.Dataset, path: str) -> None:
         p = {k: (v if filt == "raw" else cfc_filter(v, cfc=DITCHING_CFC, sample_rate=rate))
              for k, v in raw.items()}
         lag = row[f"contact_lag_{filt}_s"]
-        ax.plot(t * 1e3, p["contact"] / 1e3, color="tab:red", lw=1.0, label="p_cont (panel)")
+        ax.plot(t * 1e3, p["contact"] / 1e3, color="tab:red", lw=1.0,
+                label=f"p_cont (panel, {row['panel_area_m2'] * 1e6:.0f} mm²)")
         ax.plot(t * 1e3, p["gauge"] / 1e3, color="tab:blue", lw=1.0, label="p_gauge (Π = 2)")
         ax.plot((t + lag) * 1e3, p["gauge"] / 1e3, color="tab:blue", lw=0.8, ls=":",
                 label=f"p_gauge,+t ({lag * 1e3:+.1f} ms)")
@@ -178,9 +179,10 @@ def plot_gauge_contact(ds: xr.Dataset, path: str) -> None:
     plt.close(fig)
 
 
-#: the run of the figure in docs/accuracy.md: the scene's defaults (its tank, window and
-#: symmetry-plane loads) at 17 mm, the finest run made (over an hour on the 2-core machine)
-FIGURE_RUN = {"spacing": 0.017}
+#: the run of the figure in docs/accuracy.md: the scene's defaults (its tank, window,
+#: symmetry-plane loads and weighted panel) at 19 mm, the finest run that fits an hour on
+#: the 2-core machine
+FIGURE_RUN = {"spacing": 0.019}
 
 if __name__ == "__main__":                                          # pragma: no cover
     import sys

@@ -84,8 +84,9 @@ def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
     particle column, and the area is the footprint the members cover (columns × Δx per
     axis): that is the area their summed force acts on, and the nominal edge² (edge in
     2D) when the edge is a multiple of Δx; otherwise the panel's size and centre follow
-    the lattice.  With ``overlap`` a member is every particle whose column's Δx footprint
-    (Δx × Δx centred on it) the panel overlaps, weighted by the covered fraction
+    the lattice.  With ``overlap`` a member is every particle whose column's footprint
+    (its tile of the plate: the columns' pitch, near Δx, along each axis, centred on it)
+    the panel overlaps, weighted by the covered fraction
     (:class:`~sphstudy.scenes.base.SegmentSpec`), and the area is the panel's own,
     edge² where it lies on the plate, at any spacing.  On a symmetry plane (3D half
     model, gauge at y = 0) only the y ≥ 0 half of the panel exists.
