@@ -110,7 +110,7 @@ class SegmentSpec:
     center/normal are in the body frame.  normal points out of the structure
     into the fluid; area in m² (3D) or m (2D, per unit depth).  ``weights`` (one per
     member, in (0, 1]) is the share of each member's force that acts on the panel: the
-    fraction of its column's Δx footprint that the panel covers, so that a panel cut
+    fraction of its column's tile of the surface (about Δx per axis) that the panel covers, so that a panel cut
     across columns has its own area at any spacing; None counts every member whole.
     """
 
