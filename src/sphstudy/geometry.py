@@ -256,6 +256,54 @@ def polygon_body_layers(vertices, spacing: float, layers: int) -> np.ndarray:
     return np.vstack(pts)
 
 
+def face_panel(local, foot, tangent, inward, length: float, spacing: float, layers: int,
+               eligible=None) -> tuple[np.ndarray, np.ndarray, float]:
+    """The boundary particles under a straight 2D contact panel, each with the share of its
+    tile of the face that the panel covers.
+
+    The panel is [−length/2, length/2] (m) along ``tangent`` about ``foot``, a point of the
+    face (body frame); ``inward`` is the face's unit normal into the body.  Candidates are
+    the particles less than ``layers`` Δx deep (and ``eligible``, a boolean mask, where
+    given), grouped into their layers (depth in [kΔx, (k+1)Δx)).  Within a layer each
+    particle's tile is the stretch of the face nearer to it than to its neighbours along
+    the face (half a gap each way, at most Δx), so the tiles cover the face without gaps
+    or overlaps, and its weight is the covered fraction of its tile.  A pressure p that
+    loads each particle in proportion to its tile then puts p × length on the members'
+    weighted sum, whatever the lattice's phase under the panel; counting whole members
+    instead reads up to a spacing's worth of length too much or too little (at Δx = 8 mm a
+    20 mm panel held 2 or 3 columns: 0.8 or 1.2 of its length).
+
+    Returns the member indices, their weights in (0, 1] and the panel's area (m per unit
+    depth): its length covered by the first layer's tiles, ``length`` wherever it lies
+    on the face.
+    """
+    local = np.asarray(local, dtype=float)
+    rel = local - np.asarray(foot, dtype=float)
+    u = rel @ np.asarray(tangent, dtype=float)
+    depth = rel @ np.asarray(inward, dtype=float)
+    cand = (depth >= 0.0) & (depth < layers * spacing)
+    if eligible is not None:
+        cand &= np.asarray(eligible, dtype=bool)
+    lo_p, hi_p = -0.5 * length, 0.5 * length
+    weight = np.zeros(len(local))
+    area = 0.0
+    layer = np.floor(depth / spacing).astype(int)
+    for k in np.unique(layer[cand]):
+        idx = np.flatnonzero(cand & (layer == k))
+        idx = idx[np.argsort(u[idx], kind="stable")]
+        uk = u[idx]
+        gaps = np.diff(uk)
+        half = np.minimum(0.5 * gaps, spacing)
+        left = uk - np.concatenate([[half[0] if half.size else 0.5 * spacing], half])
+        right = uk + np.concatenate([half, [half[-1] if half.size else 0.5 * spacing]])
+        cover = np.clip(np.minimum(right, hi_p) - np.maximum(left, lo_p), 0.0, None)
+        weight[idx] = cover / (right - left)
+        if k == 0:
+            area = float(np.sum(cover))
+    members = np.flatnonzero(weight > 1e-9)
+    return members, weight[members], area
+
+
 def _trimesh(vertices, faces):
     import trimesh
     return trimesh.Trimesh(vertices=np.asarray(vertices, float), faces=np.asarray(faces, int),

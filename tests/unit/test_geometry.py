@@ -2,8 +2,10 @@
 
 import numpy as np
 
-from sphstudy.geometry import (box_particles, lattice_block, polygon_body_layers, wall_layers,
-                               wall_shell, whole_spacings)
+import pytest
+
+from sphstudy.geometry import (box_particles, face_panel, lattice_block, polygon_body_layers,
+                               wall_layers, wall_shell, whole_spacings)
 
 
 def test_lattice_and_shell_counts():
@@ -51,3 +53,34 @@ def test_whole_spacings_keep_the_surface_and_the_symmetry_plane():
     fluid = lattice_block(lo, hi, 0.004)
     assert np.isclose(fluid[:, 1].max(), -0.002, rtol=0, atol=1e-12)
     assert np.isclose(fluid[:, 0].min(), 0.002, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("shift", [0.0, 0.13, 0.5, 0.77])
+def test_a_face_panel_covers_its_own_length_whatever_the_lattice_phase(shift):
+    # three layers of particles along a straight face, each with its own phase (as the
+    # layers of a wedge face are) and the pitch 7.998 mm of a resampled face at Δx = 8 mm;
+    # a 20 mm panel shifted by fractions of Δx.  Each layer's tiles are its pitch, so a
+    # uniform load p × pitch per particle and layer sums, weighted, to p × 20 mm in
+    # every layer: Σ w × pitch = the length to round-off (1e-12), where whole members
+    # held 2 or 3 particles (16 or 24 mm) depending on the phase
+    dx, pitch, length = 0.008, 0.007998, 0.02
+    t = np.array([np.cos(0.3), np.sin(0.3)])
+    inward = np.array([-t[1], t[0]])
+    layers = []
+    for k, phase in enumerate([0.0, 0.41, 0.83]):
+        u = (np.arange(-20, 21) + phase) * pitch
+        layers.append(u[:, None] * t + (k + 0.5) * dx * inward)
+    local = np.vstack(layers)
+    foot = shift * dx * t
+    members, w, area = face_panel(local, foot, t, inward, length, dx, 3)
+    assert area == pytest.approx(length, rel=1e-12)
+    assert np.all((w > 0.0) & (w <= 1.0 + 1e-12))
+    depth = (local[members] - foot) @ inward
+    for k in range(3):
+        in_k = np.floor(depth / dx) == k
+        assert np.sum(w[in_k]) * pitch == pytest.approx(length, rel=1e-12)
+    # a panel reaching past the face's end covers only what the face has
+    end = local[:41, :] @ t
+    members, w, area = face_panel(local, (end.max() + 0.5 * pitch) * t, t, inward, length,
+                                  dx, 3)
+    assert area == pytest.approx(0.5 * length, rel=1e-12)

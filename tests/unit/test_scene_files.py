@@ -274,7 +274,11 @@ def test_the_wedge_file_builds_the_built_in_wedge():
     for sf, sb in zip(f.segments, b.segments):
         np.testing.assert_allclose(f.bodies[0].local[sf.members][:, 0].mean(),
                                    b.bodies[0].local[sb.members][:, 0].mean(), atol=1e-5)
-        assert len(sf.members) == len(sb.members) and sf.area == sb.area
+        assert len(sf.members) == len(sb.members) and sf.area == pytest.approx(sb.area,
+                                                                                 rel=1e-9)
+        # the weights are the covered shares of the particles' tiles: face particles
+        # 1e-5 m apart move them by about 1e-5 / Δx (measured 1.2e-4 at most)
+        np.testing.assert_allclose(sf.weights, sb.weights, atol=1e-3)
         np.testing.assert_allclose(sf.normal, sb.normal, atol=1e-6)
 
 

@@ -1,6 +1,7 @@
 """Scene builders: pure, validated, and writing the output contract."""
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
@@ -122,13 +123,18 @@ def test_ditching_half_model_and_contact_panel():
 @pytest.mark.parametrize("name,overrides", [
     ("flat_plate2d", {"b_over_s": 10}), ("flat_plate2d", {"b_over_s": 25}),
     ("flat_plate2d", {"b_over_s": 35}), ("flat_plate2d", {"b_over_s": 75}),
+    ("flat_plate2d", {"b_over_s": 10, "plate_length": 0.625}),
+    ("flat_plate2d", {"b_over_s": 35, "plate_length": 1.5}),
     ("ditching3d", {"spacing": 0.025}), ("ditching3d", {"spacing": 0.017}),
     ("ditching3d", {"spacing": 0.015})])
 def test_contact_panel_area_is_the_footprint_of_its_member_columns(name, overrides):
     # p_contact is the members' force over this area, so a column counted twice or not at
     # all scales the panel's pressure by 2 or ½.  These spacings put the columns at
-    # (k + ½) Δx, where rounding to integers merged neighbouring columns.  The ditching
-    # plate's panels are overlap-weighted; its lattice panels are checked here directly
+    # (k + ½) Δx, where rounding to integers merged neighbouring columns; the plates of
+    # 0.625 and 1.5 m are not whole numbers of spacings, so their columns' pitch (the
+    # length over the number of columns) differs from Δx by −2.4 and +0.14 %, and a
+    # column's tile is the pitch, not Δx.  The ditching plate's panels are
+    # overlap-weighted; its lattice panels are checked here directly
     cfg = make_run_config(name, overrides)
     sc = build_scene(name, cfg.params, cfg.solver)
     local = np.asarray(sc.bodies[0].local)
@@ -139,10 +145,13 @@ def test_contact_panel_area_is_the_footprint_of_its_member_columns(name, overrid
         segments = surface_segments(sc.gauges, local, edge=0.04, spacing=sc.spacing,
                                     layers=wall_layers(cfg.solver.h_factor * sc.spacing,
                                                        sc.spacing))
+    face = local[:, -1] < local[:, -1].min() + 0.5 * sc.spacing
+    tile = math.prod(np.ptp(local[face, a]) / (np.unique(np.round(local[face, a], 9)).size - 1)
+                     for a in range(sc.dimension - 1))
     for seg in segments:
         members = local[np.asarray(seg.members)]
         columns = {tuple(np.round(m[:-1], 9)) for m in members}
-        assert seg.area == pytest.approx(len(columns) * sc.spacing ** (sc.dimension - 1))
+        assert seg.area == pytest.approx(len(columns) * tile, rel=1e-12)
         # every layer of each column is a member
         assert members.shape[0] == len(columns) * np.unique(np.round(members[:, -1], 9)).size
 
@@ -186,6 +195,61 @@ def test_a_weighted_panel_under_uniform_pressure_reads_that_pressure():
     sim.boundary.force[:] = 0.0
     sim.boundary.force[sim.segment_members[0]] = -p * footprint / n_layers * normal
     assert sim.contact_pressures()[0] == pytest.approx(p, rel=1e-12)
+
+
+def test_a_flat_plate_panel_under_uniform_pressure_reads_that_pressure():
+    # the same invariant for the 2D plate's lattice panels, on a plate that is not a whole
+    # number of spacings (0.625 m at Δx = 30.48 mm: 21 columns of 29.76 mm): a pressure p
+    # puts p × L / 21 on each column, so the panel's Σ F over its area reads p only if the
+    # area counts the columns' pitch.  Counting Δx per column read 2.4 % low
+    cfg = make_run_config("flat_plate2d", {"b_over_s": "10", "plate_length": "0.625"})
+    sc = build_scene("flat_plate2d", cfg.params, cfg.solver)
+    sim = Simulation(sc, cfg.solver)
+    local = np.asarray(sc.bodies[0].local)
+    columns = np.unique(np.round(local[:, 0], 9)).size
+    assert columns == 21
+    p = 2.5e5
+    normal = sim.to_world(0, np.array([0.0, -1.0]), vector=True)[0]
+    for k, seg in enumerate(sc.segments):
+        members = sim.segment_members[k]
+        n_layers = np.unique(np.round(local[seg.members, 1], 9)).size
+        sim.boundary.force[:] = 0.0
+        sim.boundary.force[members] = -p * 0.625 / columns / n_layers * normal
+        assert sim.contact_pressures()[k] == pytest.approx(p, rel=1e-12)
+
+
+@pytest.mark.parametrize("spacing", ["0.01", "0.008", "0.006", "0.003"])
+def test_a_wedge_panel_under_uniform_pressure_reads_that_pressure(spacing):
+    # a pressure p on the face loads each layer's particles by p × their pitch along it
+    # (shared over the layers); the panel's weighted force over its area reads p at every
+    # spacing.  Counting whole members read 0.8 (P1, P2) and 1.2 (P3) of p at 8 mm and
+    # 0.9 at 6 mm, as 2 or 3 columns fell under the 20 mm panel.  (The wedge file builds
+    # the same panels, test_scene_files; its lower dry top ends the third layer under P3
+    # at 10 mm, where this load model, every layer under the whole panel, does not hold)
+    cfg = make_run_config("wedge2d", {"spacing": spacing})
+    sc = build_scene(cfg.scene, cfg.params, cfg.solver)
+    sim = Simulation(sc, cfg.solver)
+    local = np.asarray(sc.bodies[0].local)
+    beta = math.radians(10.0)
+    t = np.array([math.cos(beta), math.sin(beta)])
+    inward = np.array([-math.sin(beta), math.cos(beta)])
+    dx = sc.spacing
+    p = 3.0e5
+    for k, seg in enumerate(sc.segments):
+        assert seg.area == pytest.approx(0.02, rel=1e-12)
+        m = np.asarray(seg.members)
+        depth = local[m] @ inward
+        layer = np.floor(depth / dx).astype(int)
+        n_layers = np.unique(layer).size
+        force = np.zeros((m.size, 2))
+        for q in np.unique(layer):
+            u = np.sort(local[m[layer == q]] @ t)
+            pitch = np.diff(u).mean()
+            normal = sim.to_world(0, -inward, vector=True)[0]
+            force[layer == q] = -p * pitch / n_layers * normal
+        sim.boundary.force[:] = 0.0
+        sim.boundary.force[sim.segment_members[k]] = force
+        assert sim.contact_pressures()[k] == pytest.approx(p, rel=1e-9)
 
 
 @pytest.mark.parametrize("name,overrides", [

@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import (lattice_block, mesh_body_particles, polygon_body_layers, wall_layers,
-                        wall_shell, whole_spacings)
+from ..geometry import (face_panel, lattice_block, mesh_body_particles, polygon_body_layers,
+                        wall_layers, wall_shell, whole_spacings)
 from .base import (BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings,
                    SymmetryPlane, frozen_array)
 from .file_content import AXES, FACES, PanelFile, SceneFile
@@ -225,10 +225,11 @@ class FileScene(Scene):
                     best = (dist, foot, ab / np.linalg.norm(ab))
             _, foot, t = best
             inward = np.array([-t[1], t[0]])              # counter-clockwise polygon
-            rel = local - foot
-            members = np.flatnonzero((np.abs(rel @ t) <= 0.5 * panel.length)
-                                     & (rel @ inward >= 0.0) & (rel @ inward < layers * dx))
-            normal, area = -inward, panel.length
+            # weighted by the share of each particle's tile of the face under the panel,
+            # so the panel has its own length at any spacing (geometry.face_panel)
+            members, weights, area = face_panel(local, foot, t, inward, panel.length, dx,
+                                                layers)
+            normal = -inward
         else:
             import trimesh
             # the panel lies on the wetted surface: faces on a symmetry plane (a half model's
@@ -259,6 +260,7 @@ class FileScene(Scene):
                          (np.abs(flat @ e2) <= 0.5 * panel.size)
                 area = panel.size ** 2
             members = np.flatnonzero(inside & (depth >= 0.0) & (depth < layers * dx))
+            weights = None
             # a half model keeps only the y >= 0 half of a panel centred on its symmetry plane
             if "y" in sf.symmetry and abs(panel.center[1] - sf.water_lo[1]) < 0.5 * dx:
                 area *= 0.5
@@ -266,7 +268,8 @@ class FileScene(Scene):
             raise ConfigError(f"{sf.source}: field 'panels' = {panel.name!r}: no body "
                               f"particle lies under the panel at spacing {dx:g} m")
         return SegmentSpec(name=panel.name, body=0, members=frozen_array(members, np.int64),
-                           center=frozen_array(c), normal=frozen_array(normal), area=area)
+                           center=frozen_array(c), normal=frozen_array(normal), area=area,
+                           weights=None if weights is None else frozen_array(weights))
 
 
 def is_scene_file(name: str) -> bool:

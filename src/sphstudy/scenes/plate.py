@@ -81,10 +81,11 @@ def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
 
     Members are body particles of the slab under the panel footprint (all ``layers``).
     By default they are the particles whose centres lie inside it, at least the nearest
-    particle column, and the area is the footprint the members cover (columns × Δx per
-    axis): that is the area their summed force acts on, and the nominal edge² (edge in
-    2D) when the edge is a multiple of Δx; otherwise the panel's size and centre follow
-    the lattice.  With ``overlap`` a member is every particle whose column's footprint
+    particle column, and the area is the footprint the members cover (columns × the
+    columns' pitch per axis, which is Δx where the plate's edge is a whole number of
+    spacings and near it otherwise, :func:`~sphstudy.geometry.box_particles`): that is
+    the area their summed force acts on, and the nominal edge² (edge in 2D) when the edge
+    is a multiple of the pitch; otherwise the panel's size and centre follow the lattice.  With ``overlap`` a member is every particle whose column's footprint
     (its tile of the plate: the columns' pitch, near Δx, along each axis, centred on it)
     the panel overlaps, weighted by the covered fraction
     (:class:`~sphstudy.scenes.base.SegmentSpec`), and the area is the panel's own,
@@ -95,7 +96,9 @@ def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
     normal = np.zeros(dim)
     normal[-1] = -1.0
     near_face = local[:, -1] < layers * spacing
-    cell = spacing ** (dim - 1)
+    # a column's tile of the face: the pitch along each axis of the face (the plate's
+    # edge over its whole number of columns), so that the tiles add up to the face
+    cell = math.prod(_pitch(local[near_face, axis], spacing) for axis in range(dim - 1))
     out = []
     for g in gauges:
         if overlap:

@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import lattice_block, polygon_body_layers, wall_layers, wall_shell, whole_spacings
+from ..geometry import (face_panel, lattice_block, polygon_body_layers, wall_layers, wall_shell,
+                        whole_spacings)
 from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings,
                    SymmetryPlane, frozen_array)
 
@@ -98,13 +99,14 @@ def build_wedge(p: WedgeParams, solver: SolverSettings) -> SceneDescription:
     gauges, segments = [], []
     for k, s in enumerate(p.gauges, start=1):
         gauges.append(GaugeSpec(name=f"P{k}", body=0, position=frozen_array(s * t_face)))
-        u = local @ t_face
-        depth_in = -(local @ n_out)
-        members = np.flatnonzero((np.abs(u - s) <= 0.5 * p.segment_length)
-                                 & (depth_in < layers * dx) & (local[:, 0] > 0.0))
+        # each face particle counts with the share of its tile the panel covers, so the
+        # panel is segment_length long at any spacing (whole members held 0.8–1.2 of it)
+        members, weights, area = face_panel(local, s * t_face, t_face, -n_out,
+                                            p.segment_length, dx, layers,
+                                            eligible=local[:, 0] > 0.0)
         segments.append(SegmentSpec(name=f"P{k}", body=0, members=frozen_array(members, np.int64),
                                     center=frozen_array(s * t_face), normal=frozen_array(n_out),
-                                    area=p.segment_length))
+                                    area=area, weights=frozen_array(weights)))
     motion = Motion.constant_velocity((0.0, 0.0), (0.0, -p.velocity))
     return SceneDescription(
         name="wedge2d", dimension=2, spacing=dx, fluid_pos=frozen_array(fluid),
