@@ -21,6 +21,7 @@ from sphstudy.fields import ConfigError
 from sphstudy.geometry import (mesh_body_particles, mesh_problem, polygon_body_layers,
                                polygon_contains, polygon_distance, polygon_is_simple)
 from sphstudy.scenes import SCENES, build_scene, get_scene, load_scene_file
+from sphstudy.solver import Simulation
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 
@@ -280,6 +281,38 @@ def test_the_wedge_file_builds_the_built_in_wedge():
         # 1e-5 m apart move them by about 1e-5 / Δx (measured 1.2e-4 at most)
         np.testing.assert_allclose(sf.weights, sb.weights, atol=1e-3)
         np.testing.assert_allclose(sf.normal, sb.normal, atol=1e-6)
+
+
+@pytest.mark.parametrize("spacing", ["0.01", "0.009", "0.007", "0.006", "0.004"])
+def test_a_mesh_panel_keeps_its_area_and_reads_a_uniform_pressure(spacing):
+    # the V-hull's 30 mm panel on its 20° bottom face, on the y = 0 symmetry plane (half
+    # of it lies on the quarter model).  Its particles count with the share of their
+    # lattice column's tile of the face (Δx²/|n_z|) under the footprint; those shares
+    # add up to half the nominal 900 mm² within 1 %: the shares are counted on a 48 × 48
+    # grid of the column, which moves each edge by at most Δx/96, 0.35 % of the 30 mm
+    # edge at 10 mm, on three edges (the plane's edge is exact).  Whole particles under
+    # the footprint held 1.0–1.2 of that area by spacing.  A pressure p that puts
+    # p × tile on each column, shared by its particles, reads p
+    cfg = make_run_config(str(EXAMPLES / "vhull3d.yaml"), {"spacing": spacing})
+    sc = build_scene(cfg.scene, cfg.params, cfg.solver)
+    (seg,) = sc.segments
+    assert seg.area == pytest.approx(0.5 * 0.03 ** 2, rel=0.01)
+    w = np.asarray(seg.weights)
+    assert w.shape == seg.members.shape and np.all((w > 0.0) & (w <= 1.0))
+    sim = Simulation(sc, cfg.solver)
+    local = np.asarray(sc.bodies[0].local)
+    dx = sc.spacing
+    n = np.asarray(seg.normal)
+    assert np.argmax(np.abs(n)) == 2                 # the columns run along z
+    tile = dx ** 2 / abs(n[2])
+    cols = np.round(local[seg.members, :2] / dx, 6)
+    _, inverse, counts = np.unique(cols, axis=0, return_inverse=True, return_counts=True)
+    p = 2.0e5
+    normal = sim.to_world(0, n, vector=True)[0]
+    force = -(p * tile / counts[inverse.ravel()])[:, None] * normal
+    sim.boundary.force[:] = 0.0
+    sim.boundary.force[sim.segment_members[0]] = force
+    assert sim.contact_pressures()[0] == pytest.approx(p, rel=1e-12)
 
 
 def test_fluid_gives_way_to_a_submerged_body(tmp_path):

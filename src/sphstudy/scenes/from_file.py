@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import (face_panel, lattice_block, mesh_body_particles, polygon_body_layers,
-                        wall_layers, wall_shell, whole_spacings)
+from ..geometry import (face_panel, lattice_block, lattice_panel, mesh_body_particles,
+                        polygon_body_layers, wall_layers, wall_shell, whole_spacings)
 from .base import (BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings,
                    SymmetryPlane, frozen_array)
 from .file_content import AXES, FACES, PanelFile, SceneFile
@@ -244,32 +244,33 @@ class FileScene(Scene):
             foot, _, tri = trimesh.proximity.closest_point(mesh, c[None])
             foot = foot[0]
             normal = mesh.face_normals[tri[0]]
-            rel = local - foot
-            depth = -(rel @ normal)
-            flat = rel + depth[:, None] * normal
             if panel.radius:
-                inside = np.linalg.norm(flat, axis=1) <= panel.radius
-                area = math.pi * panel.radius ** 2
+                def inside(q):
+                    return np.linalg.norm(q, axis=1) <= panel.radius
+                extent = panel.radius
             else:
                 e1 = np.cross(normal, [0.0, 1.0, 0.0])
                 if np.linalg.norm(e1) < 1e-6:
                     e1 = np.cross(normal, [1.0, 0.0, 0.0])
                 e1 /= np.linalg.norm(e1)
                 e2 = np.cross(normal, e1)
-                inside = (np.abs(flat @ e1) <= 0.5 * panel.size) & \
-                         (np.abs(flat @ e2) <= 0.5 * panel.size)
-                area = panel.size ** 2
-            members = np.flatnonzero(inside & (depth >= 0.0) & (depth < layers * dx))
-            weights = None
-            # a half model keeps only the y >= 0 half of a panel centred on its symmetry plane
-            if "y" in sf.symmetry and abs(panel.center[1] - sf.water_lo[1]) < 0.5 * dx:
-                area *= 0.5
+
+                def inside(q):
+                    return ((np.abs(q @ e1) <= 0.5 * panel.size)
+                            & (np.abs(q @ e2) <= 0.5 * panel.size))
+                extent = panel.size / math.sqrt(2.0)
+            # each particle counts with the share of its lattice column's tile of the face
+            # under the footprint (geometry.lattice_panel); the area is what the tiles
+            # cover: the nominal one where the footprint lies on the body, half of it on a
+            # half model's symmetry plane (the body has no columns beyond it)
+            members, weights, area = lattice_panel(local, foot, normal, inside, extent, dx,
+                                                   layers)
         if members.size == 0:
             raise ConfigError(f"{sf.source}: field 'panels' = {panel.name!r}: no body "
                               f"particle lies under the panel at spacing {dx:g} m")
         return SegmentSpec(name=panel.name, body=0, members=frozen_array(members, np.int64),
                            center=frozen_array(c), normal=frozen_array(normal), area=area,
-                           weights=None if weights is None else frozen_array(weights))
+                           weights=frozen_array(weights))
 
 
 def is_scene_file(name: str) -> bool:
