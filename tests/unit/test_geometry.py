@@ -4,8 +4,9 @@ import numpy as np
 
 import pytest
 
-from sphstudy.geometry import (box_particles, face_panel, lattice_block, polygon_body_layers,
-                               wall_layers, wall_shell, whole_spacings)
+from sphstudy.geometry import (box_particles, lattice_block, polygon_body_layers, wall_layers,
+                               wall_shell, whole_spacings)
+from sphstudy.scenes.panels import face_panel
 
 
 def test_lattice_and_shell_counts():

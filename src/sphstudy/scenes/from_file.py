@@ -16,12 +16,13 @@ from pathlib import Path
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import (face_panel, lattice_block, lattice_panel, mesh_body_particles,
-                        polygon_body_layers, wall_layers, wall_shell, whole_spacings)
+from ..geometry import (lattice_block, mesh_body_particles, polygon_body_layers, wall_layers,
+                        wall_shell, whole_spacings)
 from .base import (BodySpec, GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings,
                    SymmetryPlane, frozen_array)
 from .file_content import AXES, FACES, PanelFile, SceneFile
 from .file_parse import parse_scene_file
+from .panels import face_panel, lattice_panel
 
 def _make_params(sf: SceneFile) -> type:
     """The scene's parameter dataclass: the file's values are the defaults that ``--set``
@@ -226,7 +227,7 @@ class FileScene(Scene):
             _, foot, t = best
             inward = np.array([-t[1], t[0]])              # counter-clockwise polygon
             # weighted by the share of each particle's tile of the face under the panel,
-            # so the panel has its own length at any spacing (geometry.face_panel)
+            # so the panel has its own length at any spacing (panels.face_panel)
             members, weights, area = face_panel(local, foot, t, inward, panel.length, dx,
                                                 layers)
             normal = -inward
@@ -260,7 +261,7 @@ class FileScene(Scene):
                             & (np.abs(q @ e2) <= 0.5 * panel.size))
                 extent = panel.size / math.sqrt(2.0)
             # each particle counts with the share of its lattice column's tile of the face
-            # under the footprint (geometry.lattice_panel); the area is what the tiles
+            # under the footprint (panels.lattice_panel); the area is what the tiles
             # cover: the nominal one where the footprint lies on the body, half of it on a
             # half model's symmetry plane (the body has no columns beyond it)
             members, weights, area = lattice_panel(local, foot, normal, inside, extent, dx,

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import (face_panel, lattice_block, polygon_body_layers, wall_layers, wall_shell,
-                        whole_spacings)
+from ..geometry import lattice_block, polygon_body_layers, wall_layers, wall_shell, whole_spacings
 from .base import (BodySpec, GaugeSpec, Motion, Scene, SceneDescription, SegmentSpec, SolverSettings,
                    SymmetryPlane, frozen_array)
+from .panels import face_panel
 
 
 @dataclass(frozen=True, kw_only=True)
