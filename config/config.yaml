@@ -8,6 +8,8 @@ checkpoint_every: 300       # s of wall time between solver checkpoints (a kille
 scenes:
   wedge2d:                  # resolution: particle spacing, m
     resolutions: [0.01, 0.008, 0.006]
+    # replicates: 3           # runs per configuration, perturbed by fractions of a step:
+    #                         # the peaks' mean and spread (README, "The run-to-run spread")
     params:
       end_time: 0.02        # s: P3 (0.45 m from the keel) is wetted at 16.6 ms (Wagner)
       snapshot_interval: 0.01

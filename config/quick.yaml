@@ -5,6 +5,7 @@ checkpoint_every: 300
 scenes:
   wedge2d:
     resolutions: [0.02, 0.015]
+    replicates: 2           # each run twice, the second at a 5e-4 higher sample rate
     params:
       end_time: 0.006
       sample_rate: 10000

@@ -57,6 +57,11 @@ class SolverConfig:
                                   "s", lo=0.0, hi=1e4, lo_open=True, optional=True)
     sample_rate: float | None = spec(None, "rate of recorded time series; empty: scene default",
                                      "Hz", lo=0.0, hi=1e7, lo_open=True, optional=True)
+    sample_rate_shift: float = spec(0.0, "relative change of the sample rate (5e-4: 20 010 Hz "
+                                    "for 20 kHz): the steps are cut at the sample times, so "
+                                    "this perturbs the run by fractions of a time step; runs "
+                                    "repeated with a few shifts give the run-to-run spread",
+                                    lo=-0.01, hi=0.01)
     snapshot_interval: float = spec(0.0, "time between particle snapshots, 0 = final state only",
                                     "s", lo=0.0, hi=1e4)
     gauge_dry_sum: float = spec(0.1, "a gauge whose kernel sum Σ V W is below this reports NaN "

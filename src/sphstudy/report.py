@@ -16,6 +16,7 @@ import xarray as xr  # noqa: E402
 from .evidence.tables import rung_spread  # noqa: E402
 from .output import atomic_output  # noqa: E402
 from .scenes import get_scene  # noqa: E402
+from .study import peak_spread  # noqa: E402
 
 KPA = 1e-3
 MS = 1e3
@@ -39,8 +40,13 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
     marker = resolution (``resolution`` = its name, ``unit``; ``finer`` −1 where smaller is
     finer), the reference ``band`` (low, high, label; Pa) shaded and, where the peak table
     carries it, what an ideal gauge of each Π reads in the exact flow at the finest
-    resolution (black).  Π ticks at the studied values; the legend outside the data."""
+    resolution (black).  Π ticks at the studied values; the legend outside the data.
+    Where the table holds several replicates of a configuration (runs perturbed by
+    fractions of a time step, column ``replicate``), each point is their mean with an
+    error bar of ± one standard deviation, so a difference between Π, corrections or
+    resolutions can be read against the run-to-run spread."""
     rows = peaks[(peaks.method == "gauge") & (peaks.gauge == gauge)]
+    runs = int(peak_spread(rows).runs.min()) if len(rows) else 1
     filters = list(dict.fromkeys(rows["filter"]))
     ratios = sorted(rows.ratio.dropna().unique())
     resolutions = _finest_first(rows.resolution.unique(), finer)
@@ -50,11 +56,22 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
                              squeeze=False, sharey=True)
     for ax, flt in zip(axes[0], filters):
         sub = rows[rows["filter"] == flt]
-        for (res, corr), grp in sub.groupby(["resolution", "correction"]):
+        groups = list(peak_spread(sub).groupby(["resolution", "correction"]))
+        for n, ((res, corr), grp) in enumerate(groups):
             grp = grp.sort_values("ratio")
             ls, mk = _RES_STYLES[resolutions.index(float(res)) % len(_RES_STYLES)]
-            ax.plot(grp.ratio, grp.peak_pressure_Pa * KPA, ls=ls, marker=mk, ms=4,
-                    color=colours[corr], label=f"{corr}, {resolution} = {res:g}{unit}")
+            label = f"{corr}, {resolution} = {res:g}{unit}"
+            if grp.runs.max() > 1:
+                # the configurations' error bars side by side at each Π (2 % apart on
+                # the log axis), not on top of each other
+                dodge = np.exp(0.02 * (n - 0.5 * (len(groups) - 1)))
+                ax.errorbar(grp.ratio * dodge, grp.peak_mean_Pa * KPA,
+                            yerr=grp.peak_std_Pa * KPA,
+                            ls=ls, marker=mk, ms=4, capsize=2.5, elinewidth=0.9,
+                            color=colours[corr], label=label)
+            else:
+                ax.plot(grp.ratio, grp.peak_mean_Pa * KPA, ls=ls, marker=mk, ms=4,
+                        color=colours[corr], label=label)
         if "ideal_gauge_Pa" in sub and sub.ideal_gauge_Pa.notna().any():
             ideal = (sub[sub.resolution == resolutions[0]].groupby("ratio").ideal_gauge_Pa
                      .first().sort_index())
@@ -67,7 +84,8 @@ def plot_peaks_vs_ratio(peaks: pd.DataFrame, *, gauge: str, band, out: str | Pat
         ax.set_xticks(ratios, [f"{r:g}" for r in ratios])
         ax.minorticks_off()
         ax.grid(True, alpha=0.3)
-    axes[0, 0].set_ylabel("peak pressure (kPa)")
+    axes[0, 0].set_ylabel("peak pressure (kPa)" if runs == 1 else
+                          f"peak pressure (kPa), mean ± σ of {runs} perturbed runs")
     handles, labels = axes[0, -1].get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5),
                title="correction, resolution")

@@ -140,6 +140,7 @@ def run(config: RunConfig | str, *, progress: bool | None = None,
     scene = build_scene(config.scene, config.params, cfg)
     end_time = cfg.end_time if cfg.end_time is not None else scene.end_time
     rate = cfg.sample_rate if cfg.sample_rate is not None else scene.sample_rate
+    rate *= 1.0 + cfg.sample_rate_shift
     check_sample_rate(rate, acoustic_time_step(cfg, scene))
     times = sample_times(end_time, rate)
     end_time = float(times[-1])

@@ -29,18 +29,33 @@ from .scenes import SCENES, get_scene, import_scene_module, load_scene_file
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
 
 
+def replicate_shift(k: int) -> float:
+    """Relative sample-rate change of a study's k-th run of one configuration
+    (``sample_rate_shift``): k × 5e-4 (at 20 kHz: 20 000, 20 010, 20 020 Hz, …; the
+    perturbed runs of docs/accuracy.md are 20 000, 19 990 and 20 010 Hz).  The steps are
+    cut at the sample times, so each shift perturbs the run by fractions of a time step.
+    The rate only rises, so a filter the first run's rate allows (SAE J211-1 wants at
+    least 10 × the CFC) holds for every replicate."""
+    return 5e-4 * max(int(k), 0)
+
+
 @dataclass(frozen=True, kw_only=True)
 class StudyRun:
-    """One solver run of a study: scene, resolution value, correction and its file stem."""
+    """One solver run of a study: scene, resolution value, correction, the replicate (the
+    k-th of the configuration's runs perturbed by :func:`replicate_shift`) and its file
+    stem."""
 
     scene: str
     resolution: float
     correction: str
+    replicate: int = 0
 
     @property
     def run_id(self) -> str:
-        """File stem, e.g. ``spacing0.006_rusanov`` or ``b_over_s50_none``."""
-        return f"{get_scene(self.scene).RESOLUTION}{self.resolution:g}_{self.correction}"
+        """File stem, e.g. ``spacing0.006_rusanov``, ``b_over_s50_none`` or, for a
+        replicate k > 0, ``spacing0.006_rusanov_r2``."""
+        stem = f"{get_scene(self.scene).RESOLUTION}{self.resolution:g}_{self.correction}"
+        return f"{stem}_r{self.replicate}" if self.replicate else stem
 
 
 def parse_filter(name: str) -> tuple[str, float]:
@@ -75,14 +90,16 @@ def import_study_scenes(study: dict) -> None:
 
 
 def study_runs(study: dict) -> list[StudyRun]:
-    """The solver runs of ``study`` (scene × resolution × correction), in a stable order.
+    """The solver runs of ``study`` (scene × resolution × correction × the scene's
+    ``replicates``, default 1), in a stable order.
 
     Imports the study's ``scene_modules`` first (every entry point of a study job passes
     through here)."""
     import_study_scenes(study)
-    return [StudyRun(scene=scene, resolution=float(res), correction=corr)
+    return [StudyRun(scene=scene, resolution=float(res), correction=corr, replicate=k)
             for scene, spec_ in study["scenes"].items()
-            for res in spec_["resolutions"] for corr in study["corrections"]]
+            for res in spec_["resolutions"] for corr in study["corrections"]
+            for k in range(int(spec_.get("replicates", 1)))]
 
 
 def study_run_by_id(study: dict, scene: str, run_id: str) -> StudyRun:
@@ -101,6 +118,8 @@ def run_config(study: dict, run: StudyRun, *, threads: int | None = None) -> Run
                  "correction": run.correction,
                  "ratios": tuple(float(r) for r in study["ratios"]),
                  "progress": False}
+    if run.replicate:
+        overrides["sample_rate_shift"] = replicate_shift(run.replicate)
     if threads is not None:
         overrides["threads"] = threads
     try:
@@ -128,6 +147,11 @@ def check_study(study: dict) -> list[StudyRun]:
         raise ConfigError(f"field 'ratios' = {ratios!r}: every Π must be >= 1")
     for name in study["filters"]:
         parse_filter(name)
+    for scene, spec_ in study["scenes"].items():
+        k = spec_.get("replicates", 1)
+        if isinstance(k, bool) or not isinstance(k, int) or not 1 <= k <= 20:
+            raise ConfigError(f"field 'scenes.{scene}.replicates' = {k!r}: must be a whole "
+                              f"number of runs per configuration, 1 to 20")
     runs = study_runs(study)
     for run in runs:
         run_config(study, run)
@@ -168,11 +192,13 @@ def _apply_filter(values: np.ndarray, name: str, rate: float) -> np.ndarray:
 
 
 def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
-               out: str | Path) -> Path:
+               out: str | Path, replicate: int = 0) -> Path:
     """Gauge and contact pressures of one run, raw and filtered, on a ``filter`` axis.
 
     The result carries ``resolution`` and ``correction`` as length-1 dimensions
-    so that the runs of a scene combine by coordinates; Pa throughout.
+    so that the runs of a scene combine by coordinates; Pa throughout.  ``replicate``
+    (the run's index among the configuration's perturbed runs) and the sample rate (Hz)
+    go to its attributes for the peak table.
     """
     with xr.open_dataset(run_file) as ds:
         t = ds.time.values
@@ -206,7 +232,8 @@ def filter_run(run_file: str | Path, *, resolution: float, filters: list[str],
         params = scene_params(ds)
         params.pop(res_name, None)        # differs between runs; it is the resolution axis
         out_ds.attrs.update(scene=ds.attrs["scene"], scene_params=json.dumps(params,
-                                                                             sort_keys=True))
+                                                                             sort_keys=True),
+                            replicate=int(replicate), sample_rate_Hz=float(rate))
         out_ds = out_ds.load()
     out_ds["filter"].attrs["long_name"] = "low-pass filter (raw: none; cfcN: SAE J211-1)"
     out_ds["correction"].attrs["long_name"] = "pressure correction"
@@ -275,10 +302,13 @@ def peak_table(ds: xr.Dataset, *, post_window: float) -> pd.DataFrame:
     out = pd.concat(frames, ignore_index=True)
     scene = ds.attrs.get("scene", "")
     out.insert(0, "scene", scene)
+    out["replicate"] = int(ds.attrs.get("replicate", 0))
+    out["sample_rate_Hz"] = float(ds.attrs.get("sample_rate_Hz", sample_rate_of(t)))
     _reference_columns(out, ds, scene)
     cols = ["scene", "resolution", "correction", "method", "gauge", "ratio", "filter",
             "peak_pressure_Pa", "peak_time_s", "post_peak_mean_Pa", "reference_Pa",
-            "peak_error", "reference", "ideal_gauge_Pa", "ideal_gauge_error"]
+            "peak_error", "reference", "ideal_gauge_Pa", "ideal_gauge_error", "replicate",
+            "sample_rate_Hz"]
     return out[cols]
 
 
@@ -310,13 +340,37 @@ def _reference_columns(out: pd.DataFrame, ds: xr.Dataset, scene: str) -> None:
     out["ideal_gauge_error"] = out.peak_pressure_Pa / out.ideal_gauge_Pa - 1.0
 
 
-def write_peaks(study_file: str | Path, *, post_window: float, out: str | Path) -> Path:
-    """Write the peak table of a study dataset as CSV."""
-    with xr.open_dataset(study_file) as ds:
-        table = peak_table(ds, post_window=post_window)
+def write_peaks(files, *, post_window: float, out: str | Path) -> Path:
+    """Write the peak table of a study dataset, or of a scene's filtered runs (every
+    replicate of every configuration: one table row per run and gauge), as CSV, sorted
+    by configuration and replicate."""
+    files = [files] if isinstance(files, (str, Path)) else list(files)
+    tables = []
+    for f in files:
+        with xr.open_dataset(f) as ds:
+            tables.append(peak_table(ds, post_window=post_window))
+    table = pd.concat(tables, ignore_index=True)
+    table["_method"] = table.method.map({"gauge": 0, "contact": 1})
+    table = (table.sort_values(["resolution", "correction", "_method", "gauge", "filter",
+                                "ratio", "replicate"], kind="stable", na_position="last")
+             .drop(columns="_method"))
     with atomic_output(out) as tmp:
         table.to_csv(tmp, index=False)
     return Path(out)
+
+
+def peak_spread(peaks: pd.DataFrame) -> pd.DataFrame:
+    """Mean, standard deviation (ddof 1; NaN for one run) and number of the replicates'
+    peaks (Pa) per configuration, method, gauge, Π and filter of a peak table."""
+    keys = [k for k in ("scene", "resolution", "correction", "method", "gauge", "ratio",
+                        "filter") if k in peaks]
+    g = peaks.groupby(keys, dropna=False, sort=False).peak_pressure_Pa
+    out = g.agg(peak_mean_Pa="mean", peak_std_Pa="std", runs="count").reset_index()
+    first = peaks.groupby(keys, dropna=False, sort=False).first().reset_index()
+    for col in ("reference_Pa", "ideal_gauge_Pa"):
+        if col in first:
+            out[col] = first[col].values
+    return out
 
 
 def history_text(study: dict) -> str:

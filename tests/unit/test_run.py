@@ -83,3 +83,27 @@ def test_a_running_run_streams_its_samples_to_a_partial_file(tmp_path):
     n, t_last, _ = seen[-1]
     np.testing.assert_allclose(final_time[n - 1], t_last)    # the same time axis
     assert not partial.exists()
+
+
+def test_a_shifted_sample_rate_perturbs_the_run_by_fractions_of_a_step():
+    # a study's replicates (sphstudy.study.replicate_shift: 0, 5e-4, 1e-3, …) record at
+    # the scene's rate × (1 + shift); the steps are cut at the sample times, so the same
+    # physics is integrated along other steps and the records differ by round-off to
+    # truncation error, never by more than the run's own accuracy (here the still tank's
+    # hydrostatic reading, same to 1 % of ρgH)
+    import sphstudy
+    from sphstudy.filters import sample_rate_of
+    from sphstudy.study import replicate_shift
+
+    assert [replicate_shift(k) for k in range(4)] == [0.0, 5e-4, 1e-3, 1.5e-3]
+    base = sphstudy.run("hydrostatic", spacing=0.1, end_time=0.05, sample_rate=1000.0,
+                        progress=False)
+    shifted = sphstudy.run("hydrostatic", spacing=0.1, end_time=0.05, sample_rate=1000.0,
+                           sample_rate_shift=-5e-4, progress=False)
+    assert sample_rate_of(base.time.values) == pytest.approx(1000.0, rel=1e-9)
+    assert sample_rate_of(shifted.time.values) == pytest.approx(999.5, rel=1e-9)
+    assert shifted.attrs["steps"] != base.attrs["steps"] or not np.array_equal(
+        shifted.p_gauge.values[..., -1], base.p_gauge.values[..., -1])
+    rho_g_h = 1000.0 * 9.81 * 1.0
+    np.testing.assert_allclose(shifted.p_gauge.values[..., -1], base.p_gauge.values[..., -1],
+                               atol=0.01 * rho_g_h)

@@ -78,6 +78,7 @@ def test_lint_and_dry_runs_of_all_configs(tmp_path):
     ({"ratios": []}, "ratios"),
     ({"ratios": [0.5, 2]}, "ratios"),
     ({"corrections": ["none", "xsph"]}, "correction"),
+    ({"scenes": {"wedge2d": {"resolutions": [0.02], "replicates": 0}}}, "replicates"),
 ])
 def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, changes, key):
     tmp = _copy_workflow(tmp_path)
@@ -154,7 +155,8 @@ def test_quick_study_dataset_has_the_documented_structure(quick_study):
     peaks = (out / "wedge2d" / "peaks.csv").read_text().splitlines()
     assert peaks[0].startswith("scene,resolution,correction,method,gauge,ratio,filter,"
                                "peak_pressure_Pa,peak_time_s,post_peak_mean_Pa")
-    assert len(peaks) - 1 == 2 * 2 * 2 * (2 * 3 + 3)      # res × corr × filter × (Π×gauge + panels)
+    # res × corr × filter × (Π×gauge + panels) × the 2 replicates
+    assert len(peaks) - 1 == 2 * 2 * 2 * (2 * 3 + 3) * 2
     # each row carries the reference (Wagner, 357 kPa at 10°, 3 m/s) and its error, and a
     # gauge row what an ideal gauge of its size reads in Wagner's flow: below the root
     # pressure, and lower for the larger Π (theory.wagner_gauge_peak)
@@ -166,15 +168,27 @@ def test_quick_study_dataset_has_the_documented_structure(quick_study):
                                                         ].ideal_gauge_Pa.isna().all()
     assert (gauges.ideal_gauge_Pa < table.reference_Pa[0]).all()
     one = gauges[(gauges.gauge == "P2") & (gauges.correction == "none")
-                 & (gauges.resolution == 0.02) & (gauges["filter"] == "raw")]
+                 & (gauges.resolution == 0.02) & (gauges["filter"] == "raw")
+                 & (gauges.replicate == 0)]
     assert one.sort_values("ratio").ideal_gauge_Pa.is_monotonic_decreasing
+    # the second replicate ran at a 5e-4 higher sample rate (10 005 Hz), which cuts its
+    # steps elsewhere: the same configuration, other peaks (the perturbation acts), the
+    # same ideal reading; the dataset holds the first replicate only
+    assert sorted(table.replicate.unique()) == [0, 1]
+    np.testing.assert_allclose(sorted(table.sample_rate_Hz.unique()), [10000.0, 10005.0])
+    keys = ["resolution", "correction", "method", "gauge", "ratio", "filter"]
+    pair = table[table.replicate == 0].merge(table[table.replicate == 1], on=keys)
+    assert len(pair) == len(table) // 2
+    assert (pair.peak_pressure_Pa_x != pair.peak_pressure_Pa_y).any()
+    np.testing.assert_allclose(pair.ideal_gauge_Pa_x, pair.ideal_gauge_Pa_y)
+    assert ds.attrs["replicate"] == 0
     for png in ("peaks_vs_ratio_P1", "histories_P1", "gauge_vs_contact_P1", "pressure_fields",
                 "body_force"):
         assert (out / "wedge2d" / "plots" / f"{png}.png").stat().st_size > 10_000
-    assert (out / "benchmarks.csv").read_text().count("\n") == 1 + 2 * 2 + 2
+    assert (out / "benchmarks.csv").read_text().count("\n") == 1 + 2 * 2 * 2 + 2
     # every solver job's log follows its run: the start line, progress lines, the end
     logs = sorted((out / "logs" / "simulate" / "wedge2d").glob("*.log"))
-    assert len(logs) == 4
+    assert len(logs) == 8
     for log in logs:
         text = log.read_text()
         assert "INFO sphstudy.run: wedge2d:" in text and "(100 %)" in text

@@ -27,8 +27,10 @@ SOLVER_STUDY = json.dumps({k: config[k] for k in ("scenes", "corrections", "rati
                           sort_keys=True)
 
 
-def run_ids(scene):
-    return [r.run_id for r in RUNS if r.scene == scene]
+def run_ids(scene, *, first_only=False):
+    """File stems of a scene's runs; ``first_only``: the first replicate of each
+    configuration only (the time-history dataset holds one run per configuration)."""
+    return [r.run_id for r in RUNS if r.scene == scene and not (first_only and r.replicate)]
 
 
 def study_run(wildcards):

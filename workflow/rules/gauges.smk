@@ -9,6 +9,7 @@ rule filter_gauges:
     params:
         filters=config["filters"],
         resolution=lambda w: study_run(w).resolution,
+        replicate=lambda w: study_run(w).replicate,
     log:
         f"{OUT}/logs/filter_gauges/{{scene}}/{{run_id}}.log",
     conda:

@@ -42,7 +42,7 @@ rule plot_fields:
     input:
         lambda w: expand(f"{OUT}/{w.scene}/runs/{{run_id}}.nc",
                          run_id=[r.run_id for r in RUNS if r.scene == w.scene
-                                 and r.resolution == finest(w.scene)]),
+                                 and r.resolution == finest(w.scene) and not r.replicate]),
     output:
         report(f"{OUT}/{{scene}}/plots/pressure_fields.png",
                caption="../report/pressure_fields.rst", category="{scene}",

@@ -46,6 +46,13 @@ properties:
         params:
           type: object
           description: scene parameters and solver settings fixed for all runs of the scene
+        replicates:
+          type: integer
+          minimum: 1
+          maximum: 20
+          description: runs of each resolution and correction, perturbed by fractions of a
+            time step (sample rate raised by k x 5e-4 in the k-th); the peak table and the
+            peak-vs-ratio plots then give each peak's mean and spread (default 1)
   corrections:
     type: array
     minItems: 1

@@ -8,4 +8,5 @@ import_study_scenes(snakemake.config)   # scenes of scene_modules and scene file
 
 with open(snakemake.log[0], "w") as log, contextlib.redirect_stderr(log):
     filter_run(snakemake.input[0], resolution=snakemake.params.resolution,
-               filters=list(snakemake.params.filters), out=snakemake.output[0])
+               filters=list(snakemake.params.filters), out=snakemake.output[0],
+               replicate=snakemake.params.replicate)
