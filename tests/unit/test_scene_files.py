@@ -290,9 +290,9 @@ def test_a_mesh_panel_keeps_its_area_and_reads_a_uniform_pressure(spacing):
     # lattice column's tile of the face (Δx²/|n_z|) under the footprint; those shares
     # add up to half the nominal 900 mm² within 1 %: the shares are counted on a 48 × 48
     # grid of the column, which moves each edge by at most Δx/96, 0.35 % of the 30 mm
-    # edge at 10 mm, on three edges (the plane's edge is exact).  Whole particles under
-    # the footprint held 1.0–1.2 of that area by spacing.  A pressure p that puts
-    # p × tile on each column, shared by its particles, reads p
+    # edge at 10 mm, on three edges (the plane's edge is exact).  A pressure p that puts
+    # p × tile on each column, shared by its particles, reads p; whole particles under
+    # the footprint over the nominal area read 0.93–1.26 p from 10 to 4 mm
     cfg = make_run_config(str(EXAMPLES / "vhull3d.yaml"), {"spacing": spacing})
     sc = build_scene(cfg.scene, cfg.params, cfg.solver)
     (seg,) = sc.segments

@@ -222,8 +222,10 @@ def test_a_flat_plate_panel_under_uniform_pressure_reads_that_pressure():
 def test_a_wedge_panel_under_uniform_pressure_reads_that_pressure(spacing):
     # a pressure p on the face loads each layer's particles by p × their pitch along it
     # (shared over the layers); the panel's weighted force over its area reads p at every
-    # spacing.  Counting whole members read 0.8 (P1, P2) and 1.2 (P3) of p at 8 mm and
-    # 0.9 at 6 mm, as 2 or 3 columns fell under the 20 mm panel.  (The wedge file builds
+    # spacing.  Whole members put 2 or 3 particles of a layer under the 20 mm panel (at
+    # 8 mm: 2 of the first layer at P1 and P2, 3 at P3; this load model then read 0.93 /
+    # 1.07 / 1.07 p, and a 3 m/s run's contact peaks moved by +19 / +21 / −16 % when the
+    # weights came in, the first layer carrying most of the load).  (The wedge file builds
     # the same panels, test_scene_files; its lower dry top ends the third layer under P3
     # at 10 mm, where this load model, every layer under the whole panel, does not hold)
     cfg = make_run_config("wedge2d", {"spacing": spacing})

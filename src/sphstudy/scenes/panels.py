@@ -74,8 +74,9 @@ def lattice_panel(local, foot, normal, inside, extent: float, spacing: float, la
     face) with the pressure over its tile, so a particle's weight is the share of its
     column's tile inside the footprint, found on a ``samples``² grid of the
     cross-section.  Counting the particles whose centres lie under the footprint, as
-    before, read 1.0–1.2 of the nominal area on the V-hull example's 30 mm panel,
-    depending on the spacing.  Returns the members, their weights in (0, 1], and the
+    before, read 0.93–1.26 of such a uniform pressure on the V-hull example's 30 mm
+    panel, depending on the spacing (10 to 4 mm): on a sloping face a column's particles
+    fall partly inside, partly outside.  Returns the members, their weights in (0, 1], and the
     covered area Σ (weight × tile) over the columns, m².
     """
     local = np.asarray(local, dtype=float)
