@@ -279,12 +279,15 @@ def _peak_rows(p: np.ndarray, t: np.ndarray, window: float):
     return rows
 
 
-def peak_table(ds: xr.Dataset, *, post_window: float) -> pd.DataFrame:
+def peak_table(ds: xr.Dataset, *, post_window: float, cache: dict | None = None
+               ) -> pd.DataFrame:
     """Peak pressure (Pa), its time (s) and the post-peak mean (Pa) over ``post_window`` s.
 
     One row per resolution, correction, filter and gauge × Π (method 'gauge')
     or contact panel (method 'contact', ratio NaN), with the scene's reference peak and
     the ideal-gauge reading where a theory gives them (:func:`_reference_columns`).
+    ``cache`` (a dict kept across calls) holds the ideal readings already computed, which
+    the replicates of a configuration share.
     """
     t = ds.time.values
     frames = []
@@ -304,7 +307,7 @@ def peak_table(ds: xr.Dataset, *, post_window: float) -> pd.DataFrame:
     out.insert(0, "scene", scene)
     out["replicate"] = int(ds.attrs.get("replicate", 0))
     out["sample_rate_Hz"] = float(ds.attrs.get("sample_rate_Hz", sample_rate_of(t)))
-    _reference_columns(out, ds, scene)
+    _reference_columns(out, ds, scene, {} if cache is None else cache)
     cols = ["scene", "resolution", "correction", "method", "gauge", "ratio", "filter",
             "peak_pressure_Pa", "peak_time_s", "post_peak_mean_Pa", "reference_Pa",
             "peak_error", "reference", "ideal_gauge_Pa", "ideal_gauge_error", "replicate",
@@ -312,7 +315,7 @@ def peak_table(ds: xr.Dataset, *, post_window: float) -> pd.DataFrame:
     return out[cols]
 
 
-def _reference_columns(out: pd.DataFrame, ds: xr.Dataset, scene: str) -> None:
+def _reference_columns(out: pd.DataFrame, ds: xr.Dataset, scene: str, cache: dict) -> None:
     """Add the scene's reference peak (the middle of its band, Pa), its label and each
     row's relative error against it, and for gauge rows what an ideal gauge of the same
     size reads in the exact flow (Pa, :func:`~sphstudy.accuracy.ideal_gauge_reading`) with
@@ -325,14 +328,14 @@ def _reference_columns(out: pd.DataFrame, ds: xr.Dataset, scene: str) -> None:
     ideal = np.full(len(out), np.nan)
     if params and "h" in ds and "gauge_position" in ds:
         x0 = ds["gauge_position"].isel(time=0, axis=0)
-        cache: dict = {}
+        flow = json.dumps(params, sort_keys=True)
         for k, row in enumerate(out.itertuples()):
             if row.method != "gauge":
                 continue
             sel = {"resolution": row.resolution, "correction": row.correction}
             x = float(x0.sel(gauge=row.gauge, **sel))
             hg = float(row.ratio * ds["h"].sel(**sel))
-            key = (round(x, 12), round(hg, 12))
+            key = (scene, flow, round(x, 12), round(hg, 12))
             if key not in cache:
                 cache[key] = ideal_gauge_reading(scene, params, x=x, hg=hg)
             ideal[k] = cache[key]
@@ -345,10 +348,10 @@ def write_peaks(files, *, post_window: float, out: str | Path) -> Path:
     replicate of every configuration: one table row per run and gauge), as CSV, sorted
     by configuration and replicate."""
     files = [files] if isinstance(files, (str, Path)) else list(files)
-    tables = []
+    tables, cache = [], {}
     for f in files:
         with xr.open_dataset(f) as ds:
-            tables.append(peak_table(ds, post_window=post_window))
+            tables.append(peak_table(ds, post_window=post_window, cache=cache))
     table = pd.concat(tables, ignore_index=True)
     table["_method"] = table.method.map({"gauge": 0, "contact": 1})
     table = (table.sort_values(["resolution", "correction", "_method", "gauge", "filter",
