@@ -343,7 +343,7 @@ def _reference_columns(out: pd.DataFrame, ds: xr.Dataset, scene: str, cache: dic
     out["ideal_gauge_error"] = out.peak_pressure_Pa / out.ideal_gauge_Pa - 1.0
 
 
-def write_peaks(files, *, post_window: float, out: str | Path) -> Path:
+def write_peaks(files: str | Path | list, *, post_window: float, out: str | Path) -> Path:
     """Write the peak table of a study dataset, or of a scene's filtered runs (every
     replicate of every configuration: one table row per run and gauge), as CSV, sorted
     by configuration and replicate."""

@@ -24,6 +24,7 @@ from .file_content import AXES, FACES, PanelFile, SceneFile
 from .file_parse import parse_scene_file
 from .panels import face_panel, lattice_panel
 
+
 def _make_params(sf: SceneFile) -> type:
     """The scene's parameter dataclass: the file's values are the defaults that ``--set``
     and a study may change."""
