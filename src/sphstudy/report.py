@@ -190,18 +190,24 @@ def _unit_suffix(ds: xr.Dataset) -> str:
 
 def plot_gauge_vs_contact(ds: xr.Dataset, *, gauge: str, ratio: float, filter_name: str,
                           out: str | Path) -> Path:
-    """Gauge pressure against contact force over contact area at the same point (paper fig. 6)."""
+    """Gauge pressure against contact force over contact area at the same point (paper fig. 6).
+
+    A gauge without a panel of its name (a scene with gauges in open water, or without
+    panels) is drawn alone, and the title says so."""
     res = _finest(ds)
     t = ds.time.values * MS
+    panel = "segment" in ds.dims and gauge in [str(s) for s in ds.segment.values]
     fig, ax = plt.subplots(figsize=(7, 4))
     for corr in ds.correction.values:
         sel = dict(resolution=res, correction=corr, filter=filter_name)
         line, = ax.plot(t, ds["p_gauge"].sel(**sel, gauge=gauge, ratio=ratio) * KPA, lw=0.9,
                         label=f"p_gauge Π = {ratio:g}, {corr}")
-        ax.plot(t, ds["p_contact"].sel(**sel, segment=gauge) * KPA, lw=0.9, ls="--",
-                color=line.get_color(), label=f"p_contact, {corr}")
+        if panel:
+            ax.plot(t, ds["p_contact"].sel(**sel, segment=gauge) * KPA, lw=0.9, ls="--",
+                    color=line.get_color(), label=f"p_contact, {corr}")
+    what = "gauge vs contact pressure" if panel else "gauge pressure (no contact panel here)"
     ax.set(xlabel="time (ms)", ylabel="pressure (kPa)",
-           title=f"{gauge}: gauge vs contact pressure, {filter_name}, resolution {res:g}")
+           title=f"{gauge}: {what}, {filter_name}, resolution {res:g}")
     ax.legend(fontsize=7)
     ax.grid(True, alpha=0.3)
     return _save(fig, out)

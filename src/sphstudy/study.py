@@ -389,6 +389,8 @@ def warm_up(study: dict, *, threads: int) -> list[str]:
     compile at the same time.  Returns what was run, one line each.
     """
     from .run import run as run_scene
+    from .scenes import build_scene
+    from .solver import acoustic_time_step
 
     done = []
     import_study_scenes(study)
@@ -398,7 +400,12 @@ def warm_up(study: dict, *, threads: int) -> list[str]:
         for corr in study["corrections"]:
             run = StudyRun(scene=scene, resolution=float(coarse), correction=corr)
             cfg = run_config(study, run, threads=threads)
-            short = replace(cfg.solver, end_time=2e-4, sample_rate=1e4, snapshot_interval=0.0)
+            # a few steps and two samples: the run refuses a sample rate above the time
+            # step's (a coarse still tank's step is ms long, an impact's µs)
+            dt = acoustic_time_step(cfg.solver, build_scene(scene, cfg.params, cfg.solver))
+            short = replace(cfg.solver, end_time=max(2e-4, 4.0 * dt),
+                            sample_rate=min(1e4, 0.5 / dt), sample_rate_shift=0.0,
+                            snapshot_interval=0.0)
             run_scene(RunConfig(scene=scene, params=cfg.params, solver=short))
             done.append(f"{scene} {key}={coarse:g} {corr}")
     return done

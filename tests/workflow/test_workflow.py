@@ -212,6 +212,52 @@ def test_changing_filters_or_report_reruns_no_solver_job(quick_study):
 
 
 @pytest.mark.slow
+def test_growing_the_grid_runs_only_the_new_solver_jobs(quick_study):
+    # a solver job's params are its own config and the part of the study that makes it,
+    # so a third replicate or a new resolution adds jobs without rerunning the old ones
+    quick = yaml.safe_load((quick_study / "config" / "quick.yaml").read_text())
+    wedge = quick["scenes"]["wedge2d"]
+    for name, entry, new_runs in (
+            ("more_replicates.yaml", dict(wedge, replicates=3), 2 * 2),
+            ("more_resolutions.yaml", dict(wedge, resolutions=[0.02, 0.015, 0.025]), 2 * 2)):
+        scenes = dict(quick["scenes"], wedge2d=entry)
+        dry = _snakemake(quick_study, "-n", "--cores", "2", "--configfile",
+                         _write_config(quick_study, name, scenes=scenes)).stdout
+        table = dry.split("Job stats:")[1].split("total")[0].splitlines()[3:]
+        counts = {line.split()[0]: int(line.split()[1]) for line in table if line.strip()}
+        assert counts.get("simulate") == new_runs, dry[-1500:]
+
+
+@pytest.mark.slow
+def test_a_study_of_a_users_scene_module_runs_end_to_end(tmp_path):
+    # the solver and warm-up jobs run in their own processes: they must import the study's
+    # scene_modules as the Snakefile does (before, warm-up refused 'step_tank' as unknown),
+    # warm up with a sample rate the coarse tank's ms-long step allows (it asked for 10 kHz
+    # at a 0.48 ms step), and a gauge without a contact panel gets its plot without one
+    tmp = _copy_workflow(tmp_path)
+    user = _write_config(tmp, "user.yaml", out="results/user",
+                         scene_modules=["examples/user_scene.py"],
+                         scenes={"step_tank": {"resolutions": [0.05],
+                                               "params": {"end_time": 0.05,
+                                                          "sample_rate": 1000}}},
+                         corrections=["none"], filters=["raw"],
+                         report={"ratio": 1, "filter": "raw",
+                                 "gauges": {"step_tank": ["ABOVE"]},
+                                 "snapshot_time": {"step_tank": 0.02}},
+                         peaks={"post_window": 0.01})
+    _snakemake(tmp, "--cores", "2", "--configfile", user)
+    out = tmp / "results" / "user" / "step_tank"
+    table = pd.read_csv(out / "peaks.csv")
+    # the gauge above the step, 0.15 m below the surface, reads ρ0 g × its depth; its peak
+    # carries the start-up oscillation of a tank released at rest at this coarse spacing
+    # (+4 % measured), so 10 %
+    above = table[(table.gauge == "ABOVE") & (table.ratio == 1.0)].peak_pressure_Pa.iloc[0]
+    assert abs(above / (1000 * 9.81 * 0.15) - 1) < 0.10
+    for png in ("peaks_vs_ratio_ABOVE", "histories_ABOVE", "gauge_vs_contact_ABOVE"):
+        assert (out / "plots" / f"{png}.png").stat().st_size > 10_000
+
+
+@pytest.mark.slow
 def test_html_report_of_the_quick_study(quick_study):
     report = quick_study / "report.html"
     _snakemake(quick_study, "--configfile", "config/quick.yaml", "--report", str(report))

@@ -21,10 +21,26 @@ OUT = config["out"]
 RUN_BY_ID = {(r.scene, r.run_id): r for r in RUNS}
 SCENES = list(config["scenes"])
 WARM = f"{OUT}/logs/numba_warm_up.txt"
-# what the solver runs depend on, as canonical JSON: key order or filter/report edits in
-# the config never look like a parameter change to Snakemake
-SOLVER_STUDY = json.dumps({k: config[k] for k in ("scenes", "corrections", "ratios")},
-                          sort_keys=True)
+# Params as canonical JSON, so that key order or filter/report edits in the config never
+# look like a parameter change to Snakemake.  WARM_KEY is what decides which kernels the
+# warm-up compiles: the scenes and corrections, not their resolutions or replicates.
+# (When the warm-up's params change, Snakemake 9 reruns it and leaves its dependants for
+# the next call, so a grown grid must not touch them.)
+WARM_KEY = json.dumps({"scenes": sorted(config["scenes"]), "corrections": config["corrections"],
+                       "scene_modules": config.get("scene_modules", [])}, sort_keys=True)
+
+
+def run_study(wildcards):
+    """The part of the study that makes one run, as canonical JSON: its scene entry cut to
+    its resolution and to replicates up to its own, its correction, the ratios and the
+    scene modules.  The simulate job rebuilds the run from it, and it changes only when
+    something this run depends on does."""
+    run = study_run(wildcards)
+    entry = dict(config["scenes"][run.scene], resolutions=[run.resolution],
+                 replicates=run.replicate + 1)
+    part = {"scenes": {run.scene: entry}, "corrections": [run.correction],
+            "ratios": config["ratios"], "scene_modules": config.get("scene_modules", [])}
+    return json.dumps(part, sort_keys=True)
 
 
 def run_ids(scene, *, first_only=False):

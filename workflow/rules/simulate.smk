@@ -1,13 +1,17 @@
-# One solver run per (scene, resolution, correction); every Π of the study comes out of
-# it as the run's `ratio` dimension.  Its params are the run's full config and nothing
-# else, so changing filters or report settings never reruns a solver job.
+# One solver run per (scene, resolution, correction, replicate); every Π of the study
+# comes out of it as the run's `ratio` dimension.  Its params are the run's full config
+# and the part of the study that makes it, nothing else: changing filters or report
+# settings never reruns a solver job, and adding a resolution, a correction or replicates
+# runs only the new ones.
 
 
 rule warm_up:
     output:
         WARM,
     params:
-        study=SOLVER_STUDY,
+        # the script reads the study from the config; only what decides the kernels is a
+        # param, so a grown grid does not rerun the warm-up
+        kernels=WARM_KEY,
     threads: config["threads"]
     log:
         f"{OUT}/logs/numba_warm_up.log",
@@ -23,7 +27,7 @@ rule simulate:
     output:
         f"{OUT}/{{scene}}/runs/{{run_id}}.nc",
     params:
-        study=SOLVER_STUDY,
+        study=lambda w: run_study(w),
         run=lambda w: study_run(w).run_id,
         # the run's full config (scene defaults included): a changed default reruns it
         config=lambda w: run_config(config, study_run(w)).to_json(),
