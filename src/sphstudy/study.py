@@ -24,7 +24,7 @@ from .filters import CFC_CLASSES, butterworth_filter, cfc_filter, sample_rate_of
 from ._version import __version__
 from .accuracy import ideal_gauge_reading, reference_band
 from .output import atomic_output, partial_path, scene_params, study_scene_params, write_netcdf
-from .scenes import SCENES, get_scene, import_scene_module, load_scene_file
+from .scenes import SCENES, build_scene, get_scene, import_scene_module, load_scene_file
 
 _FILTER = re.compile(r"^(raw|cfc(\d+)|butter(\d+(?:\.\d+)?))$")
 
@@ -389,7 +389,6 @@ def warm_up(study: dict, *, threads: int) -> list[str]:
     compile at the same time.  Returns what was run, one line each.
     """
     from .run import run as run_scene
-    from .scenes import build_scene
     from .solver import acoustic_time_step
 
     done = []
