@@ -1,8 +1,8 @@
 # One solver run per (scene, resolution, correction, replicate); every Π of the study
 # comes out of it as the run's `ratio` dimension.  Its params are the run's full config
 # and the part of the study that makes it, nothing else: changing filters or report
-# settings never reruns a solver job, and adding a resolution, a correction or replicates
-# runs only the new ones.
+# settings never reruns a solver job, and adding resolutions or replicates runs only the
+# new ones (a new correction or scene also reruns the warm-up first: see WARM_KEY).
 
 
 rule warm_up:
@@ -27,7 +27,7 @@ rule simulate:
     output:
         f"{OUT}/{{scene}}/runs/{{run_id}}.nc",
     params:
-        study=lambda w: run_study(w),
+        study=run_study,
         run=lambda w: study_run(w).run_id,
         # the run's full config (scene defaults included): a changed default reruns it
         config=lambda w: run_config(config, study_run(w)).to_json(),
