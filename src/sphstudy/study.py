@@ -381,32 +381,39 @@ def history_text(study: dict) -> str:
     return f"sphstudy {__version__} study; config: {json.dumps(study, sort_keys=True)}"
 
 
-def warm_up(study: dict, *, threads: int) -> list[str]:
+def warm_up(study: dict, *, threads: int, scenes: list[str] | None = None,
+            corrections: list[str] | None = None) -> list[str]:
     """Compile (or load) numba's disk cache for every kernel the study's runs use.
 
     Runs each (scene, correction) of the study for a few steps at its coarsest
     resolution, so the fan-out's parallel jobs only load the cache and never
-    compile at the same time.  Returns what was run, one line each.
+    compile at the same time.  ``scenes`` and ``corrections``, if given, keep only
+    those of the study (the workflow warms one pair per job).  Returns what was run,
+    one line each.
     """
     from .run import run as run_scene
     from .solver import acoustic_time_step
 
-    done = []
     import_study_scenes(study)
-    for scene, spec_ in study["scenes"].items():
+    pairs = [(s, c) for s in study["scenes"] for c in study["corrections"]
+             if (scenes is None or s in scenes) and (corrections is None or c in corrections)]
+    if not pairs:
+        raise ValueError(f"warm_up: no (scene, correction) of the study among scenes={scenes}, "
+                         f"corrections={corrections}")
+    done = []
+    for scene, corr in pairs:
         key = get_scene(scene).RESOLUTION
-        coarse = get_scene(scene).coarsest(spec_["resolutions"])
-        for corr in study["corrections"]:
-            run = StudyRun(scene=scene, resolution=float(coarse), correction=corr)
-            cfg = run_config(study, run, threads=threads)
-            # a few steps and two samples: the run refuses a sample rate above the time
-            # step's (a coarse still tank's step is ms long, an impact's µs)
-            dt = acoustic_time_step(cfg.solver, build_scene(scene, cfg.params, cfg.solver))
-            short = replace(cfg.solver, end_time=max(2e-4, 4.0 * dt),
-                            sample_rate=min(1e4, 0.5 / dt), sample_rate_shift=0.0,
-                            snapshot_interval=0.0)
-            run_scene(RunConfig(scene=scene, params=cfg.params, solver=short))
-            done.append(f"{scene} {key}={coarse:g} {corr}")
+        coarse = get_scene(scene).coarsest(study["scenes"][scene]["resolutions"])
+        run = StudyRun(scene=scene, resolution=float(coarse), correction=corr)
+        cfg = run_config(study, run, threads=threads)
+        # a few steps and two samples: the run refuses a sample rate above the time
+        # step's (a coarse still tank's step is ms long, an impact's µs)
+        dt = acoustic_time_step(cfg.solver, build_scene(scene, cfg.params, cfg.solver))
+        short = replace(cfg.solver, end_time=max(2e-4, 4.0 * dt),
+                        sample_rate=min(1e4, 0.5 / dt), sample_rate_shift=0.0,
+                        snapshot_interval=0.0)
+        run_scene(RunConfig(scene=scene, params=cfg.params, solver=short))
+        done.append(f"{scene} {key}={coarse:g} {corr}")
     return done
 
 

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from sphstudy.config import ConfigError
-from sphstudy.study import check_study, peak_spread, run_config, study_runs
+from sphstudy.study import check_study, peak_spread, run_config, study_runs, warm_up
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -51,3 +51,10 @@ def test_the_spread_of_a_peak_table_is_mean_std_and_count_over_the_replicates():
     assert gauge.ideal_gauge_Pa == 277e3
     contact = out[out.method == "contact"].iloc[0]              # Π is NaN for a panel
     assert contact.runs == 1 and pd.isna(contact.peak_std_Pa)
+
+
+def test_a_warm_up_for_a_pair_the_study_lacks_is_refused():
+    # the workflow warms one (scene, correction) per job: a pair outside the study would
+    # compile nothing and leave its runs to compile at once, so it fails instead
+    with pytest.raises(ValueError, match="no \\(scene, correction\\) of the study"):
+        warm_up(_study(), threads=1, scenes=["wedge2d"], corrections=["riemann"])

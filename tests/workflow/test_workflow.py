@@ -214,18 +214,29 @@ def test_changing_filters_or_report_reruns_no_solver_job(quick_study):
 @pytest.mark.slow
 def test_growing_the_grid_runs_only_the_new_solver_jobs(quick_study):
     # a solver job's params are its own config and the part of the study that makes it,
-    # so a third replicate or a new resolution adds jobs without rerunning the old ones
+    # so a third replicate or a new resolution adds jobs without rerunning the old ones;
+    # a new correction adds its own warm-up per scene, and its runs come in the same call
+    # (with one warm-up for the study, Snakemake 9.27 reran it alone and left the new
+    # runs to a second call, snakemake/snakemake#4166)
     quick = yaml.safe_load((quick_study / "config" / "quick.yaml").read_text())
     wedge = quick["scenes"]["wedge2d"]
-    for name, entry, new_runs in (
-            ("more_replicates.yaml", dict(wedge, replicates=3), 2 * 2),
-            ("more_resolutions.yaml", dict(wedge, resolutions=[0.02, 0.015, 0.025]), 2 * 2)):
-        scenes = dict(quick["scenes"], wedge2d=entry)
+    for name, changes, new_jobs in (
+            ("more_replicates.yaml", {"scenes": dict(quick["scenes"],
+                                                     wedge2d=dict(wedge, replicates=3))},
+             {"simulate": 2 * 2}),
+            ("more_resolutions.yaml",
+             {"scenes": dict(quick["scenes"],
+                             wedge2d=dict(wedge, resolutions=[0.02, 0.015, 0.025]))},
+             {"simulate": 2 * 2}),
+            # the wedge's 2 resolutions × 2 replicates and the plate's one run
+            ("more_corrections.yaml", {"corrections": ["none", "rusanov", "riemann"]},
+             {"simulate": 2 * 2 + 1, "warm_up": 2})):
         dry = _snakemake(quick_study, "-n", "--cores", "2", "--configfile",
-                         _write_config(quick_study, name, scenes=scenes)).stdout
+                         _write_config(quick_study, name, **changes)).stdout
         table = dry.split("Job stats:")[1].split("total")[0].splitlines()[3:]
         counts = {line.split()[0]: int(line.split()[1]) for line in table if line.strip()}
-        assert counts.get("simulate") == new_runs, dry[-1500:]
+        assert {k: counts.get(k, 0) for k in ("simulate", "warm_up")} == \
+            dict({"warm_up": 0}, **new_jobs), dry[-1500:]
 
 
 @pytest.mark.slow

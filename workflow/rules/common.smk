@@ -20,16 +20,19 @@ except ConfigError as exc:
 OUT = config["out"]
 RUN_BY_ID = {(r.scene, r.run_id): r for r in RUNS}
 SCENES = list(config["scenes"])
-WARM = f"{OUT}/logs/numba_warm_up.txt"
+
+
+def warm_file(wildcards):
+    """The warm-up record of a run's (scene, correction).  One file per pair, with no
+    params: a new scene or correction adds a warm-up job instead of rerunning the one
+    warm-up, which Snakemake 9 would run alone and leave the new solver jobs, behind an
+    ancient() input, to a second call (snakemake/snakemake#4166)."""
+    run = study_run(wildcards)
+    return f"{OUT}/logs/numba_warm_up/{run.scene}/{run.correction}.txt"
+
+
 # Params as canonical JSON, so that key order or filter/report edits in the config never
-# look like a parameter change to Snakemake.  WARM_KEY is what decides which kernels the
-# warm-up compiles: the scenes and corrections, not their resolutions or replicates.
-# (When the warm-up's params change, Snakemake 9 reruns it and leaves its dependants for
-# the next call, so a grown grid must not touch them.)
-WARM_KEY = json.dumps({"scenes": sorted(config["scenes"]), "corrections": config["corrections"],
-                       "scene_modules": config.get("scene_modules", [])}, sort_keys=True)
-
-
+# look like a parameter change to Snakemake.
 def run_study(wildcards):
     """The part of the study that makes one run, as canonical JSON: its scene entry cut to
     its resolution and to replicates up to its own, its correction, the ratios and the

@@ -2,19 +2,18 @@
 # comes out of it as the run's `ratio` dimension.  Its params are the run's full config
 # and the part of the study that makes it, nothing else: changing filters or report
 # settings never reruns a solver job, and adding resolutions or replicates runs only the
-# new ones (a new correction or scene also reruns the warm-up first: see WARM_KEY).
+# new ones, and a new correction or scene its own warm-up and runs (see warm_file).
 
 
 rule warm_up:
     output:
-        WARM,
-    params:
-        # the script reads the study from the config; only what decides the kernels is a
-        # param, so a grown grid does not rerun the warm-up
-        kernels=WARM_KEY,
+        f"{OUT}/logs/numba_warm_up/{{scene}}/{{correction}}.txt",
+    wildcard_constraints:
+        scene="[^/]+",
+        correction="[^/]+",
     threads: config["threads"]
     log:
-        f"{OUT}/logs/numba_warm_up.log",
+        f"{OUT}/logs/numba_warm_up/{{scene}}/{{correction}}.log",
     conda:
         "../envs/sphstudy.yaml"
     script:
@@ -23,7 +22,7 @@ rule warm_up:
 
 rule simulate:
     input:
-        ancient(WARM),
+        ancient(warm_file),
     output:
         f"{OUT}/{{scene}}/runs/{{run_id}}.nc",
     params:
