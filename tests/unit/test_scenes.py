@@ -86,10 +86,11 @@ def test_flat_plate_geometry_motion_and_panels():
     assert body.local[:, 1].min() == pytest.approx(0.5 * sc.spacing)
     assert "xi0.40" in [g.name for g in sc.gauges]
     for seg in sc.segments:
-        # panels narrower than Δx keep the nearest column; at b/s = 20 every gauge lies
-        # midway between two columns (ξ b = k Δx, the columns at (k ± ½) Δx), so both
-        # are nearest and the panel is centred on the gauge, two columns wide
-        assert seg.members.size > 0 and seg.area == pytest.approx(2 * sc.spacing)
+        # at b/s = 20 every gauge lies midway between two columns (ξ b = k Δx, the
+        # columns at (k ± ½) Δx): the 12.7 mm panel covers 6.35 mm of each, weight
+        # 6.35 / 15.24 (whole columns made it 2 Δx = 30.5 mm wide)
+        assert seg.area == pytest.approx(0.0127, rel=1e-12)
+        np.testing.assert_allclose(seg.weights, 0.00635 / sc.spacing, rtol=1e-12)
     # c0 from the spray-root speed U + V / tan α, not from the plate speed
     assert sc.u_max == pytest.approx(13.35 + 1.77 / np.tan(np.radians(6.0)))
     # ends past geometric submersion: the leading edge has reached the calm level
@@ -120,40 +121,29 @@ def test_ditching_half_model_and_contact_panel():
     assert sc.u_max == pytest.approx(50.0 + 1.5 / np.tan(np.radians(10.0)))
 
 
-@pytest.mark.parametrize("name,overrides", [
-    ("flat_plate2d", {"b_over_s": 10}), ("flat_plate2d", {"b_over_s": 25}),
-    ("flat_plate2d", {"b_over_s": 35}), ("flat_plate2d", {"b_over_s": 75}),
-    ("flat_plate2d", {"b_over_s": 10, "plate_length": 0.625}),
-    ("flat_plate2d", {"b_over_s": 35, "plate_length": 1.5}),
-    ("ditching3d", {"spacing": 0.025}), ("ditching3d", {"spacing": 0.017}),
-    ("ditching3d", {"spacing": 0.015})])
-def test_contact_panel_area_is_the_footprint_of_its_member_columns(name, overrides):
-    # p_contact is the members' force over this area, so a column counted twice or not at
-    # all scales the panel's pressure by 2 or ½.  These spacings put the columns at
-    # (k + ½) Δx, where rounding to integers merged neighbouring columns; the plates of
-    # 0.625 and 1.5 m are not whole numbers of spacings, so their columns' pitch (the
-    # length over the number of columns) differs from Δx by −2.4 and +0.14 %, and a
-    # column's tile is the pitch, not Δx.  The ditching plate's panels are
-    # overlap-weighted; its lattice panels are checked here directly
-    cfg = make_run_config(name, overrides)
-    sc = build_scene(name, cfg.params, cfg.solver)
+@pytest.mark.parametrize("overrides", [
+    {"b_over_s": 10}, {"b_over_s": 15}, {"b_over_s": 25}, {"b_over_s": 35}, {"b_over_s": 75},
+    {"b_over_s": 10, "plate_length": 0.625}, {"b_over_s": 35, "plate_length": 1.5}])
+def test_a_2d_plate_panel_keeps_its_own_length_at_any_spacing(overrides):
+    # p_contact is the members' weighted force over this area.  Each column counts with the
+    # share of its tile (the columns' pitch) that the 12.7 mm panel covers, so the area is
+    # the panel's length to round-off whatever the lattice's phase; whole columns spanned
+    # one or two pitches (12–30 mm here) about the nearest column's centre.  The plates of
+    # 0.625 and 1.5 m are not whole numbers of spacings (pitch −2.4 and +0.14 % from Δx)
+    cfg = make_run_config("flat_plate2d", overrides)
+    sc = build_scene("flat_plate2d", cfg.params, cfg.solver)
     local = np.asarray(sc.bodies[0].local)
-    segments = sc.segments
-    if name == "ditching3d":
-        from sphstudy.geometry import wall_layers
-        from sphstudy.scenes.plate import surface_segments
-        segments = surface_segments(sc.gauges, local, edge=0.04, spacing=sc.spacing,
-                                    layers=wall_layers(cfg.solver.h_factor * sc.spacing,
-                                                       sc.spacing))
-    face = local[:, -1] < local[:, -1].min() + 0.5 * sc.spacing
-    tile = math.prod(np.ptp(local[face, a]) / (np.unique(np.round(local[face, a], 9)).size - 1)
-                     for a in range(sc.dimension - 1))
-    for seg in segments:
-        members = local[np.asarray(seg.members)]
-        columns = {tuple(np.round(m[:-1], 9)) for m in members}
-        assert seg.area == pytest.approx(len(columns) * tile, rel=1e-12)
-        # every layer of each column is a member
-        assert members.shape[0] == len(columns) * np.unique(np.round(members[:, -1], 9)).size
+    for seg in sc.segments:
+        assert seg.area == pytest.approx(0.0127, rel=1e-12)
+        w = np.asarray(seg.weights)
+        assert np.all((w > 0.0) & (w <= 1.0 + 1e-12))
+        x = np.round(local[seg.members, 0], 9)
+        cols = np.unique(x)
+        # every layer of a covered column is a member, with the column's weight
+        assert seg.members.size == cols.size * np.unique(np.round(local[seg.members, 1],
+                                                                   9)).size
+        for c in cols:
+            np.testing.assert_allclose(w[x == c], w[x == c][0])
 
 
 @pytest.mark.parametrize("spacing", [0.05, 0.025, 0.02, 0.019, 0.018, 0.017, 0.015, 0.0067])
@@ -198,10 +188,10 @@ def test_a_weighted_panel_under_uniform_pressure_reads_that_pressure():
 
 
 def test_a_flat_plate_panel_under_uniform_pressure_reads_that_pressure():
-    # the same invariant for the 2D plate's lattice panels, on a plate that is not a whole
+    # the same invariant for the 2D plate's weighted panels, on a plate that is not a whole
     # number of spacings (0.625 m at Δx = 30.48 mm: 21 columns of 29.76 mm): a pressure p
-    # puts p × L / 21 on each column, so the panel's Σ F over its area reads p only if the
-    # area counts the columns' pitch.  Counting Δx per column read 2.4 % low
+    # puts p × L / 21 on each column, so the panel's Σ w F over its area reads p only if
+    # the weights are shares of the columns' pitch.  Shares of Δx would read 2.4 % off
     cfg = make_run_config("flat_plate2d", {"b_over_s": "10", "plate_length": "0.625"})
     sc = build_scene("flat_plate2d", cfg.params, cfg.solver)
     sim = Simulation(sc, cfg.solver)

@@ -106,7 +106,7 @@ def build_ditching(p: DitchingParams, solver: SolverSettings) -> SceneDescriptio
     # overlap-weighted: the panel keeps the paper's area and centre at any spacing (with
     # centre membership its footprint was 1250 / 400 / 578 mm² at 25 / 20 / 17 mm)
     segments = surface_segments(gauges, local, edge=math.sqrt(p.contact_area), layers=layers,
-                                spacing=dx, overlap=True)
+                                spacing=dx)
     return SceneDescription(
         name="ditching3d", dimension=3, spacing=dx, fluid_pos=frozen_array(fluid),
         fluid_vel=frozen_array(np.zeros_like(fluid)), fluid_depth=frozen_array(-fluid[:, 2]),

@@ -96,6 +96,8 @@ def build_flat_plate(p: FlatPlateParams, solver: SolverSettings) -> SceneDescrip
     body = BodySpec(name="plate", local=frozen_array(local), position=frozen_array([0.0, 0.0]),
                     angle=pitch, motion=motion)
     gauges = surface_gauges(p.gauges, L, 2)
+    # overlap-weighted: the panel keeps Smiley's 12.7 mm and the gauge's centre at any
+    # spacing, where whole columns spanned one or two spacings about the nearest column
     segments = surface_segments(gauges, local, edge=p.segment_length, layers=layers,
                                 spacing=dx)
     pad = (layers + 2) * dx

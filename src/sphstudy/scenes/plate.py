@@ -76,69 +76,45 @@ def _pitch(x: np.ndarray, spacing: float) -> float:
 
 
 def surface_segments(gauges, local: np.ndarray, *, edge: float, layers: int,
-                     spacing: float, overlap: bool = False) -> tuple[SegmentSpec, ...]:
+                     spacing: float) -> tuple[SegmentSpec, ...]:
     """Contact panels of edge ``edge`` (m) centred on each gauge of the lower surface.
 
-    Members are body particles of the slab under the panel footprint (all ``layers``).
-    By default they are the particles whose centres lie inside it, at least the nearest
-    particle column, and the area is the footprint the members cover (columns × the
-    columns' pitch per axis, which is Δx where the plate's edge is a whole number of
-    spacings and near it otherwise, :func:`~sphstudy.geometry.box_particles`): that is
-    the area their summed force acts on, and the nominal edge² (edge in 2D) when the edge
-    is a multiple of the pitch; otherwise the panel's size and centre follow the lattice.  With ``overlap`` a member is every particle whose column's footprint
+    A member is every body particle of the slab (all ``layers``) whose column's footprint
     (its tile of the plate: the columns' pitch, near Δx, along each axis, centred on it)
     the panel overlaps, weighted by the covered fraction
     (:class:`~sphstudy.scenes.base.SegmentSpec`), and the area is the panel's own,
-    edge² where it lies on the plate, at any spacing.  On a symmetry plane (3D half
-    model, gauge at y = 0) only the y ≥ 0 half of the panel exists.
+    edge² (edge in 2D) where it lies on the plate, at any spacing.  The pitch is the
+    plate's edge over its whole number of columns (:func:`~sphstudy.geometry.box_particles`),
+    so the footprints tile the plate.  On a symmetry plane (3D half model, gauge at y = 0)
+    only the y ≥ 0 half of the panel exists.
     """
     dim = local.shape[1]
     normal = np.zeros(dim)
     normal[-1] = -1.0
     near_face = local[:, -1] < layers * spacing
-    # a column's tile of the face: the pitch along each axis of the face (the plate's
-    # edge over its whole number of columns), so that the tiles add up to the face
-    cell = math.prod(_pitch(local[near_face, axis], spacing) for axis in range(dim - 1))
     out = []
     for g in gauges:
-        if overlap:
-            # covered fraction of each column's footprint, axis by axis: the length of
-            # [x − d/2, x + d/2] ∩ [g − e/2, g + e/2] over d, d the columns' pitch along
-            # the axis (the plate's edge over its whole number of columns, near Δx), so
-            # the footprints tile the plate
-            weight = near_face.astype(np.float64)
-            footprint = 1.0
-            for axis in range(dim - 1):
-                x = local[:, axis]
-                d = _pitch(x[near_face], spacing)
-                footprint *= d
-                lo = np.maximum(x - 0.5 * d, g.position[axis] - 0.5 * edge)
-                hi = np.minimum(x + 0.5 * d, g.position[axis] + 0.5 * edge)
-                weight *= np.clip(hi - lo, 0.0, None) / d
-            inside = weight > 1e-9
-            w = weight[inside]
-            # the area counts each column's weight once, not once per layer
-            _, first = np.unique(np.round(local[inside, :-1] / spacing, 6), axis=0,
-                                 return_index=True)
-            out.append(SegmentSpec(name=g.name, body=0,
-                                   members=frozen_array(np.flatnonzero(inside), np.int64),
-                                   center=g.position, normal=frozen_array(normal),
-                                   area=math.fsum(w[first]) * footprint,
-                                   weights=frozen_array(w)))
-            continue
-        inside = near_face.copy()
+        # covered fraction of each column's footprint, axis by axis: the length of
+        # [x − d/2, x + d/2] ∩ [g − e/2, g + e/2] over d, d the columns' pitch along the axis
+        weight = near_face.astype(np.float64)
+        footprint = 1.0
         for axis in range(dim - 1):
-            dist = np.abs(local[:, axis] - g.position[axis])
-            reach = max(0.5 * edge * (1.0 - 1e-9), dist[near_face].min() * (1.0 + 1e-9))
-            inside &= dist <= reach
-        # distinct columns: the lattice puts them at (k + ½) Δx, so their positions in
-        # units of Δx are rounded to 1e-6, not to integers (round-half-even would merge
-        # the columns at 9.5 and 10.5 into one and double the panel's pressure)
-        columns = np.unique(np.round(local[inside, :-1] / spacing, 6), axis=0).shape[0]
-        out.append(SegmentSpec(name=g.name, body=0, members=frozen_array(np.flatnonzero(inside),
-                                                                         np.int64),
+            x = local[:, axis]
+            d = _pitch(x[near_face], spacing)
+            footprint *= d
+            lo = np.maximum(x - 0.5 * d, g.position[axis] - 0.5 * edge)
+            hi = np.minimum(x + 0.5 * d, g.position[axis] + 0.5 * edge)
+            weight *= np.clip(hi - lo, 0.0, None) / d
+        inside = weight > 1e-9
+        w = weight[inside]
+        # the area counts each column's weight once, not once per layer
+        _, first = np.unique(np.round(local[inside, :-1] / spacing, 6), axis=0,
+                             return_index=True)
+        out.append(SegmentSpec(name=g.name, body=0,
+                               members=frozen_array(np.flatnonzero(inside), np.int64),
                                center=g.position, normal=frozen_array(normal),
-                               area=columns * cell))
+                               area=math.fsum(w[first]) * footprint,
+                               weights=frozen_array(w)))
     return tuple(out)
 
 
