@@ -10,7 +10,8 @@ and one 2D run (b/s = 304.8 mm / Δx); the table holds the raw and CFC 1000 peak
 The 3D run ends half the geometric wetting time of ξ = 0.4 after it (``end_margin`` 0.5,
 the ditching scene's default; 2D: the spray root passes ξ = 0.4 by about 36 ms); the 2D
 run ends at the same time.  The contact panel is Smiley's gauge face, a 12.7 mm disc,
-as a square of the same area (one particle column at these spacings).
+as a square of the same area (one or two particle columns at these spacings, each
+with the share of its tile that the panel covers).
 
 Usage: python benchmarks/smiley3d.py SPACING [SPACING ...]   (m; run one at a time, coarse
 first) → benchmarks/results/smiley3d.json, one entry per spacing
