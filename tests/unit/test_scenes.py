@@ -127,8 +127,8 @@ def test_ditching_half_model_and_contact_panel():
 def test_a_2d_plate_panel_keeps_its_own_length_at_any_spacing(overrides):
     # p_contact is the members' weighted force over this area.  Each column counts with the
     # share of its tile (the columns' pitch) that the 12.7 mm panel covers, so the area is
-    # the panel's length to round-off whatever the lattice's phase; whole columns spanned
-    # one or two pitches (12–30 mm here) about the nearest column's centre.  The plates of
+    # the panel's length to round-off whatever the lattice's phase; whole columns made it
+    # a whole number of pitches long (two, 61 mm, at b/s = 10).  The plates of
     # 0.625 and 1.5 m are not whole numbers of spacings (pitch −2.4 and +0.14 % from Δx)
     cfg = make_run_config("flat_plate2d", overrides)
     sc = build_scene("flat_plate2d", cfg.params, cfg.solver)
