@@ -22,13 +22,17 @@ RUN_BY_ID = {(r.scene, r.run_id): r for r in RUNS}
 SCENES = list(config["scenes"])
 
 
+# one warm-up record per (scene, correction): the warm_up rule's output
+WARM_RECORD = f"{OUT}/logs/numba_warm_up/{{scene}}/{{correction}}.txt"
+
+
 def warm_file(wildcards):
     """The warm-up record of a run's (scene, correction).  One file per pair, with no
     params: a new scene or correction adds a warm-up job instead of rerunning the one
     warm-up, which Snakemake 9 would run alone and leave the new solver jobs, behind an
     ancient() input, to a second call (snakemake/snakemake#4166)."""
     run = study_run(wildcards)
-    return f"{OUT}/logs/numba_warm_up/{run.scene}/{run.correction}.txt"
+    return WARM_RECORD.format(scene=run.scene, correction=run.correction)
 
 
 # Params as canonical JSON, so that key order or filter/report edits in the config never

@@ -1,13 +1,13 @@
 # One solver run per (scene, resolution, correction, replicate); every Π of the study
 # comes out of it as the run's `ratio` dimension.  Its params are the run's full config
 # and the part of the study that makes it, nothing else: changing filters or report
-# settings never reruns a solver job, and adding resolutions or replicates runs only the
-# new ones, and a new correction or scene its own warm-up and runs (see warm_file).
+# settings never reruns a solver job.  Adding resolutions or replicates runs only the new
+# ones; a new correction or scene runs its own warm-up and its runs (see warm_file).
 
 
 rule warm_up:
     output:
-        f"{OUT}/logs/numba_warm_up/{{scene}}/{{correction}}.txt",
+        WARM_RECORD,
     wildcard_constraints:
         scene="[^/]+",
         correction="[^/]+",
