@@ -73,8 +73,9 @@ wedge_angles:
   - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010]}
   - {deadrise: 20, velocities: [2.0, 6.0]}
   - {deadrise: 20, velocities: [3.0], gravity: 0.0}
-  - {deadrise: 30, velocities: [3.0]}
-  - {deadrise: 45, velocities: [3.0, 6.0]}
+  - {deadrise: 30, velocities: [3.0], rates: [20000, 19990, 20010]}
+  - {deadrise: 45, velocities: [3.0], rates: [20000, 19990, 20010]}
+  - {deadrise: 45, velocities: [6.0]}
   - {deadrise: 45, velocities: [3.0], gravity: 0.0}
   - {deadrise: 20, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
   - {deadrise: 30, velocities: [3.0], rates: [20000, 19990, 20010], riemann_walls: true}
