@@ -41,6 +41,7 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import njit, prange  # noqa: E402
 
+from sphstudy.numerics.neighbors import cell_window, row_span, window_row  # noqa: E402
 from throughput import FLOW_TIME, build, hydrostatic  # noqa: E402
 
 RESULTS = Path(__file__).parent / "results" / "variable_h.json"
@@ -65,8 +66,6 @@ def make_core(variant: int, dim: int):
         """
         s2, ih, g5, eta2, alpha, beta, h, ad_hd = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
         col_h = 2 * dim + 4
-        nx = dims[0]
-        ny = dims[1]
         for k in prange(pk.shape[0]):
             x = pk[k, 0]
             y = pk[k, 1]
@@ -79,25 +78,14 @@ def make_core(variant: int, dim: int):
             cs_i = pk[k, 2 * dim + 2]
             h_i = pk[k, col_h] if variant != UNIFORM else h
             l_i = int(h_i) if variant == LEVELS else 0
-            cx = min(max(int(math.floor((x - lo[0]) * inv_cell)), 0), nx - 1)
-            c1 = min(max(int(math.floor((y - lo[1]) * inv_cell)), 0), ny - 1)
-            c2 = 0
-            if dim == 3:
-                c2 = min(max(int(math.floor((z - lo[2]) * inv_cell)), 0), dims[2] - 1)
+            cx, y_lo, y_hi, z_lo, z_hi = cell_window(x, y, z, dim, lo, inv_cell, dims, rc)
             ax = 0.0
             ay = 0.0
             az = 0.0
             dr = 0.0
-            y_lo, y_hi = 0, 1
-            z_lo, z_hi = max(c1 - rc, 0), min(c1 + rc + 1, ny)
-            if dim == 3:
-                y_lo, y_hi = z_lo, z_hi
-                z_lo, z_hi = max(c2 - rc, 0), min(c2 + rc + 1, dims[2])
             for iz in range(z_lo, z_hi):
                 for iy in range(y_lo, y_hi):
-                    row = iy + ny * iz if dim == 3 else iz
-                    a = start[row * nx + max(cx - rc, 0)]
-                    b = start[row * nx + min(cx + rc, nx - 1) + 1]
+                    a, b = row_span(start, dims, rc, cx, window_row(iy, iz, dim, dims))
                     for j in range(a, b):
                         rx = x - pk[j, 0]
                         ry = y - pk[j, 1]
