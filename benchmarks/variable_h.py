@@ -76,8 +76,9 @@ def make_core(variant: int, dim: int):
             rho_i = pk[k, 2 * dim]
             pr_i = pk[k, 2 * dim + 1]
             cs_i = pk[k, 2 * dim + 2]
-            h_i = pk[k, col_h] if variant != UNIFORM else h
-            l_i = int(h_i) if variant == LEVELS else 0
+            # the extra column: h_i (continuous) or the level l_i (levels)
+            h_i = pk[k, col_h] if variant == CONTINUOUS else h
+            l_i = int(pk[k, col_h]) if variant == LEVELS else 0
             cx, y_lo, y_hi, z_lo, z_hi = cell_window(x, y, z, dim, lo, inv_cell, dims, rc)
             ax = 0.0
             ay = 0.0
@@ -162,8 +163,8 @@ def run_case(sim, rounds: int) -> dict:
                   prm.alpha, prm.beta, prm.h, ad_hd])
     table = level_table(prm.h, ad_hd, dim)
     rows = {UNIFORM: base,
-            CONTINUOUS: np.ascontiguousarray(np.hstack([base, np.full((n, 1), prm.h)])),
-            LEVELS: np.ascontiguousarray(np.hstack([base, np.zeros((n, 1))]))}
+            CONTINUOUS: np.hstack([base, np.full((n, 1), prm.h)]),
+            LEVELS: np.hstack([base, np.zeros((n, 1))])}
     out = {v: (np.zeros((n, dim)), np.zeros(n)) for v in rows}
     lo = g.lo.astype(np.float64)
     start = g.f_start.copy()
