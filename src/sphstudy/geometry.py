@@ -30,6 +30,29 @@ def lattice_block(lo, hi, spacing: float) -> np.ndarray:
     return np.stack([m.ravel() for m in mesh], axis=1)
 
 
+def refine_cells(points, spacing: float, refine, ratio: int) -> tuple[np.ndarray, np.ndarray]:
+    """Split the lattice cells of the particles marked ``refine`` into ``ratio``^dim finer ones.
+
+    points : (n, dim) m cell-centre particles of spacing Δx; refine : (n,) bool; ratio : an
+    integer ≥ 2.  Each marked particle's cell [c − Δx/2, c + Δx/2]^dim is filled with the
+    cell-centre lattice of spacing Δx/ratio, so the fine particles cover exactly the
+    volume of the coarse ones they replace (the mass, the free surface and the walls'
+    distance are kept) and meet the coarse lattice at whole cells.  Returns (positions
+    (m, dim) m, spacings (m,) m): the unmarked particles first, in their order, then the
+    fine ones cell by cell.
+    """
+    points = np.asarray(points, dtype=float)
+    refine = np.asarray(refine, dtype=bool)
+    dim = points.shape[1]
+    fine = spacing / ratio
+    offsets = lattice_block(np.full(dim, -0.5 * spacing), np.full(dim, 0.5 * spacing), fine)
+    split = (points[refine][:, None, :] + offsets[None, :, :]).reshape(-1, dim)
+    keep = points[~refine]
+    out = np.concatenate([keep, split])
+    dx = np.concatenate([np.full(keep.shape[0], spacing), np.full(split.shape[0], fine)])
+    return out, dx
+
+
 def whole_spacings(lo, hi, spacing: float) -> tuple[np.ndarray, np.ndarray]:
     """The box [lo, hi] (m) resized to a whole number of particle spacings per axis.
 

@@ -12,6 +12,7 @@ import numba
 import numpy as np
 
 from .config import SolverConfig
+from .fields import ConfigError
 from .diagnostics import SimulationDiverged, diagnose
 from .numerics.bodies import body_accelerations, place_body_particles
 from .numerics.checks import fluid_energies
@@ -49,8 +50,44 @@ def sound_speed(cfg: SolverConfig, u_max: float) -> float:
 
 
 def acoustic_time_step(cfg: SolverConfig, scene: SceneDescription) -> float:
-    """Acoustic time step CFL · h / c0 (s) of ``scene`` under ``cfg``."""
-    return cfg.cfl * cfg.h_factor * scene.spacing / sound_speed(cfg, scene.u_max)
+    """Acoustic time step CFL · h / c0 (s) of ``scene`` under ``cfg``, with the h of its
+    finest particles."""
+    spacing = min(float(np.min(a)) if a.size else scene.spacing
+                  for a in scene.particle_spacings()) if scene.multi_resolution else scene.spacing
+    return cfg.cfl * cfg.h_factor * spacing / sound_speed(cfg, scene.u_max)
+
+
+def fluid_volume(scene: SceneDescription) -> float:
+    """Σ Δx_i^dim over the fluid particles, m³ (m² in 2D)."""
+    if scene.multi_resolution:
+        return float(np.sum(scene.particle_spacings()[0] ** scene.dimension))
+    return scene.spacing ** scene.dimension * scene.n_fluid
+
+
+def resolution_params(scene: SceneDescription, cfg: SolverConfig) -> dict:
+    """``multi_h`` of :class:`~sphstudy.state.Params`: 1 when the scene's particles have
+    more than one spacing, after checking them (each spacing in (0, ``scene.spacing``],
+    one per particle; gauges' in the same range) and that the solver settings support
+    it; ValueError naming the field otherwise."""
+    if not scene.multi_resolution:
+        return {"multi_h": 0}
+    fluid, bound = scene.particle_spacings()
+    for name, a, n in (("fluid_spacing", fluid, scene.n_fluid),
+                       ("wall_spacing/body spacing", bound, scene.n_boundary)):
+        if a.shape != (n,):
+            raise ConfigError(f"scene {scene.name!r}: {name} must have one value per particle "
+                             f"({n}), got shape {a.shape}")
+        if a.size and not (np.all(a > 0.0) and np.all(a <= scene.spacing)):
+            raise ConfigError(f"scene {scene.name!r}: {name} must lie in (0, spacing = "
+                             f"{scene.spacing:g}] m, got [{a.min():g}, {a.max():g}]")
+    for g in scene.gauges:
+        if g.spacing is not None and not 0.0 < g.spacing <= scene.spacing:
+            raise ConfigError(f"scene {scene.name!r}: gauge {g.name!r} spacing must lie in "
+                             f"(0, {scene.spacing:g}] m, got {g.spacing:g}")
+    if cfg.shifting > 0.0:
+        raise ConfigError(f"field 'shifting' = {cfg.shifting!r}: must be 0 in a scene with "
+                         "more than one particle spacing (shifting assumes one Δx)")
+    return {"multi_h": 1}
 
 
 def correction_params(cfg: SolverConfig, *, h: float, c0: float) -> dict:
@@ -111,8 +148,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         rho_lo=cfg.rho0 * (1.0 - min(cfg.density_band, 0.999)),
         rho_hi=cfg.rho0 * (1.0 + cfg.density_band), wall_sum_max=cfg.wall_sum_limit,
         v2_max=(cfg.speed_limit * c0) ** 2, energy_ratio=cfg.energy_limit,
-        energy_floor=ENERGY_FLOOR * 0.5 * cfg.rho0 * scene.spacing ** scene.dimension
-        * scene.n_fluid * scene.u_max ** 2, ek0=0.0, ep0=0.0, ee0=0.0,
+        energy_floor=ENERGY_FLOOR * 0.5 * cfg.rho0 * fluid_volume(scene) * scene.u_max ** 2, ek0=0.0, ep0=0.0, ee0=0.0,
         p_wall_min=cfg.p0 + cfg.wall_min_pressure,
         p_min=cfg.cavitation_pressure,
         rho_cav=float(tait_density_array(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
@@ -128,7 +164,7 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         window_behind=0.0 if scene.window is None else float(scene.window.behind),
         window_ahead=0.0 if scene.window is None else float(scene.window.ahead),
         window_speed=0.0 if scene.window is None else float(scene.window.speed),
-        **symmetry_params(scene),
+        **symmetry_params(scene), **resolution_params(scene, cfg),
         **correction_params(cfg, h=h, c0=c0),
         **shifting_params(cfg, h=h, spacing=scene.spacing, dim=scene.dimension))
 
@@ -178,16 +214,27 @@ class Simulation:
 
     def _initial_state(self) -> None:
         sc, prm, f, b = self.scene, self.prm, self.fluid, self.boundary
-        vol = sc.spacing ** sc.dimension
         f.pos[:] = sc.fluid_pos
         f.vel[:] = sc.fluid_vel
         # hydrostatic start: p = ρ0 g depth, density from the inverse Tait EOS
         p = prm.rho0 * prm.g * np.asarray(sc.fluid_depth)
         f.rho[:] = tait_density_array(p, rho0=prm.rho0, B=prm.B, gamma=prm.gamma)
-        f.mass[:] = f.rho * vol
+        if prm.multi_h:
+            dx_f, dx_b = sc.particle_spacings()
+            f.mass[:] = f.rho * dx_f ** sc.dimension
+            # h follows the spacing, and jumps where it does (docs/accuracy.md, "More than
+            # one particle spacing": a ramp of h across the jump drove currents)
+            f.h[:] = self.cfg.h_factor * dx_f
+            b.vol[:] = dx_b ** sc.dimension
+            b.h[:] = self.cfg.h_factor * dx_b
+        else:
+            vol = sc.spacing ** sc.dimension
+            f.mass[:] = f.rho * vol
+            f.h[:] = prm.h
+            b.vol[:] = vol
+            b.h[:] = prm.h
         nw = sc.n_wall
         b.pos[:nw] = sc.wall_pos
-        b.vol[:] = vol
         self.body_offsets = [nw]
         for k, body in enumerate(sc.bodies):
             a = self.body_offsets[-1]
@@ -202,6 +249,10 @@ class Simulation:
         self.gauge_body = np.array([g.body for g in sc.gauges], dtype=np.int64)
         self.gauge_local = np.array([g.position for g in sc.gauges], dtype=np.float64).reshape(
             len(sc.gauges), sc.dimension)
+        # h of the resolution at each gauge (its size is h_g = Π h)
+        self.gauge_h = np.array([self.prm.h if g.spacing is None or not self.prm.multi_h
+                                 else self.cfg.h_factor * g.spacing for g in sc.gauges],
+                                dtype=np.float64)
         self.segment_members = [self._global_members(s) for s in sc.segments]
 
     def _global_members(self, seg) -> np.ndarray:
@@ -239,8 +290,9 @@ class Simulation:
         p, s = np.empty(shape), np.empty(shape)
         if shape[1]:
             f, b = self.fluid, self.boundary
-            gauge_pressure(self.gauge_positions(), self.ratios, f.pos, f.rho, f.mass, b.pos, b.p,
-                           b.vol, b.wet, int(walls), self.grid, self.prm, dry_sum, p, s)
+            gauge_pressure(self.gauge_positions(), self.gauge_h, self.ratios, f.pos, f.rho,
+                           f.mass, b.pos, b.p, b.vol, b.wet, int(walls), self.grid, self.prm,
+                           dry_sum, p, s)
         return p, s
 
     def contact_pressures(self) -> np.ndarray:

@@ -67,6 +67,8 @@ class Fluid(NamedTuple):
     active : (n,) int64, 1 where the particle is integrated this step, 0 where it is frozen
         outside the active window (``numerics.window``); all 1 without a window.
     window : (2,) m, the x-range [lo, hi] of the active window this step (±inf without).
+    h : (n,) m, the particle's smoothing length (all ``Params.h`` unless ``Params.multi_h``);
+    h_rows : (n,) m, the same in cell order like ``packed`` (filled with it).
     """
 
     pos: np.ndarray
@@ -90,6 +92,8 @@ class Fluid(NamedTuple):
     grad_rho: np.ndarray
     active: np.ndarray
     window: np.ndarray
+    h: np.ndarray
+    h_rows: np.ndarray
 
 
 class Boundary(NamedTuple):
@@ -102,6 +106,8 @@ class Boundary(NamedTuple):
     (−1: fixed wall); local : (nb, dim) m its body-frame position; force :
     (nb, dim) N (N/m in 2D) hydrodynamic force on it from the last evaluation;
     wet : (nb,) 1.0 where fluid lies within its support at the last evaluation.
+    h : (nb,) m, the particle's smoothing length (h_factor × its spacing); h_rows : (nb,)
+    m, the same in cell order like ``packed``.
     """
 
     pos: np.ndarray
@@ -115,6 +121,8 @@ class Boundary(NamedTuple):
     local: np.ndarray
     force: np.ndarray
     wet: np.ndarray
+    h: np.ndarray
+    h_rows: np.ndarray
 
 
 #: Columns of a packed neighbour row (one row per particle, in cell order): positions in
@@ -313,6 +321,11 @@ class Params(NamedTuple):
     # the mirrored fluid (numerics/walls.py, boundary_forces)
     sym_on: np.ndarray
     sym_at: np.ndarray
+    # a smoothing length per particle (Fluid.h, Boundary.h): 1 when the scene's particles
+    # have more than one spacing; pairs then use h_ij = (h_i + h_j)/2 (numerics/smoothing.py,
+    # pair_smoothing) and h, alpha_d, eta2 above are those of the largest h (cell size,
+    # margins); 0: every particle has h
+    multi_h: int
 
 
 def empty_fluid(n: int, dim: int, *, shifting: bool = False,
@@ -330,7 +343,8 @@ def empty_fluid(n: int, dim: int, *, shifting: bool = False,
                  shift_grad=np.zeros((n if shifting else 0, 2 * dim + 1 + dim * dim)),
                  shift_time=np.zeros(1),
                  grad_rho=np.zeros((n if density_gradient else 0, dim)),
-                 active=np.ones(n, np.int64), window=np.array([-np.inf, np.inf]))
+                 active=np.ones(n, np.int64), window=np.array([-np.inf, np.inf]),
+                 h=sca(), h_rows=sca())
 
 
 def empty_boundary(nb: int, dim: int) -> Boundary:
@@ -339,7 +353,8 @@ def empty_boundary(nb: int, dim: int) -> Boundary:
     sca = lambda: np.zeros(nb)  # noqa: E731
     return Boundary(pos=vec(), vel=vec(), acc=vec(), vol=sca(), p=sca(),
                     rho=sca(), packed=np.zeros((nb, 3 * dim + PACK_SCALARS)),
-                    body=np.full(nb, -1, np.int64), local=vec(), force=vec(), wet=sca())
+                    body=np.full(nb, -1, np.int64), local=vec(), force=vec(), wet=sca(),
+                    h=sca(), h_rows=sca())
 
 
 def make_grid(lo: np.ndarray, hi: np.ndarray, support: float, reach: int, n: int, nb: int,

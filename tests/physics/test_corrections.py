@@ -152,7 +152,8 @@ def test_dissipation_acts_on_approaching_pairs_only(correction):
         f = wendland_c2_gradient_factor(r, prm.h, prm.alpha_d)
         for vr in ((0.0, 0.3 * r) if r > 0 else (0.0,)):
             cm, dc, mu, ff = pair_momentum_continuity(r * r, vr, rho_i, rho_j, pr_i, pr_j, c_i,
-                                                      c_j, m, prm.alpha, prm, False, 0.0)
+                                                      c_j, m, prm.alpha, prm, False, 0.0,
+                                                      prm.h, prm.alpha_d, prm.eta2)
             assert (cm, mu, ff) == (-m * (pr_i + pr_j) * f, 0.0, f)
             assert dc == m * f * vr
     r, vr = 0.5 * prm.h, -0.3 * 0.5 * prm.h
@@ -161,7 +162,8 @@ def test_dissipation_acts_on_approaching_pairs_only(correction):
     if correction == "riemann":
         visc += riemann_dissipation(r, vr, rho_i, rho_j, c_i, c_j)
     cm, _, mu_out, f = pair_momentum_continuity(r * r, vr, rho_i, rho_j, pr_i, pr_j, c_i, c_j,
-                                                m, prm.alpha, prm, False, 0.0)
+                                                m, prm.alpha, prm, False, 0.0, prm.h,
+                                                prm.alpha_d, prm.eta2)
     assert visc > 0.0 and mu_out == -mu > 0.0
     assert cm == pytest.approx(-m * (pr_i + pr_j + visc) * f, rel=1e-14)
 

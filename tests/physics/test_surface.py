@@ -48,13 +48,13 @@ def test_the_reset_bounds_the_surface_rows_pressure_and_touches_nothing_else():
     top = below < DX
     # the still surface row (p = ρ0 g Δx/2 < ρ0 g 2h) is left as it is
     rho = f.rho.copy()
-    assert free_surface_reset(rho, f.support, f.wall_sum, f.mass, f.active, prm) == 0
+    assert free_surface_reset(rho, f.support, f.wall_sum, f.mass, f.h, f.active, prm) == 0
     np.testing.assert_array_equal(rho, f.rho)
     rng = np.random.default_rng(3)
     rho = prm.rho0 * (1.0 + 0.01 * rng.standard_normal(f.rho.size))  # compressed, expanded
     before = rho.copy()
     mass = f.mass.copy()
-    n = free_surface_reset(rho, f.support, f.wall_sum, f.mass, f.active, prm)
+    n = free_surface_reset(rho, f.support, f.wall_sum, f.mass, f.h, f.active, prm)
     p_top = np.array([tait_pressure(r, prm)[0] for r in before[top]]) - prm.p0
     p_row = np.array([tait_pressure(r, prm)[0] for r in rho[top]]) - prm.p0
     p_max = prm.rho0 * prm.g * 2.0 * prm.h
@@ -71,12 +71,12 @@ def test_the_reset_bounds_the_surface_rows_pressure_and_touches_nothing_else():
     active = f.active.copy()
     active[top] = 0
     rho = before.copy()
-    assert free_surface_reset(rho, f.support, f.wall_sum, f.mass, active, sim.prm) == 0
+    assert free_surface_reset(rho, f.support, f.wall_sum, f.mass, f.h, active, sim.prm) == 0
     np.testing.assert_array_equal(rho, before)
     off = simulation("hydrostatic", spacing=DX, depth=H, width=1.0)
     rho = before.copy()
     assert free_surface_reset(rho, off.fluid.support, off.fluid.wall_sum, off.fluid.mass,
-                              off.fluid.active, off.prm) == 0
+                              off.fluid.h, off.fluid.active, off.prm) == 0
 
 
 def test_walls_compress_only_in_full_support():

@@ -71,8 +71,8 @@ def face_record(*, threads: int, t0: float = 0.004, t1: float = 0.0135, rate: fl
         f, b = sim.fluid, sim.boundary
         g, _ = sim.gauge_pressures(dry_sum=0.1)
         pts = np.vstack([probes + sim.bodies.pos[0], fixed])
-        gauge_pressure(pts, ratios, f.pos, f.rho, f.mass, b.pos, b.p, b.vol, b.wet, 0,
-                       sim.grid, sim.prm, 0.1, gp, gs)
+        gauge_pressure(pts, np.full(len(pts), sim.h), ratios, f.pos, f.rho, f.mass, b.pos,
+                       b.p, b.vol, b.wet, 0, sim.grid, sim.prm, 0.1, gp, gs)
         out["t"].append(sim.t)
         out["face"].append(b.p[members].copy())
         out["gauge"].append(g[[list(sim.ratios).index(r) for r in RATIOS], 1])

@@ -28,7 +28,7 @@ from ..state import (CORRECTION_ANTUONO, CORRECTION_DELTA, CORRECTION_RIEMANN,
 #: η of the low-dissipation limiter β = min(η ΔU / c̄, 1) (Zhang, Hu & Adams 2017)
 RIEMANN_LIMITER = 3.0
 from .neighbors import cell_window, row_span, window_row
-from .smoothing import wendland_c2, wendland_c2_gradient_factor
+from .smoothing import pair_smoothing, wendland_c2, wendland_c2_gradient_factor
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -105,6 +105,16 @@ def diffusion_rate(prm, total, rho_i, cs_i):
     if prm.correction == CORRECTION_RUSANOV or prm.correction == CORRECTION_RIEMANN:
         return prm.correction_strength / (rho_i * cs_i) * total
     return 2.0 * prm.correction_strength / rho_i * total
+
+
+@njit(cache=True, inline="always")
+def diffusion_scale(prm, h):
+    """Factor (1) of a pair summand with its own smoothing length h (m) under more than
+    one spacing: δ-SPH's δ h c0 is the pair's, h/prm.h of :func:`diffusion_rate`'s (so the
+    pair's mass flux stays antisymmetric); the Rusanov flux has no h (1)."""
+    if prm.correction == CORRECTION_RUSANOV or prm.correction == CORRECTION_RIEMANN:
+        return 1.0
+    return h / prm.h
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -216,7 +226,7 @@ def _smallest_eigenvalue(m00, m01, m02, m11, m12, m22, dim):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def density_gradient(fpk, grid, prm, out):
+def density_gradient(fpk, fh, grid, prm, out):
     """Renormalised density gradient ⟨∇ρ⟩^L_i (kg/m⁴) of every fluid particle (Antuono et
     al. 2010; Randles & Libersky 1996):
 
@@ -225,14 +235,15 @@ def density_gradient(fpk, grid, prm, out):
     over fluid neighbours j (V_j = m_j/ρ_j), so it is exact for a linear field ρ however
     the support is cut; where L_i⁻¹'s smallest eigenvalue is below :data:`RENORM_EIG_MIN`
     (spray), L_i = I.  fpk: packed
-    fluid rows in cell order; ``out`` (n, dim) is indexed like fpk (cell order), as the
+    fluid rows in cell order, fh their smoothing lengths (m; each pair's kernel is
+    :func:`~.smoothing.pair_smoothing`'s); ``out`` (n, dim) is indexed like fpk (cell order), as the
     rates' pair loop reads it.
     """
     dim = grid.lo.shape[0]
-    support2 = 4.0 * prm.h * prm.h
     irho = 2 * dim + PACK_RHO
     im = 2 * dim + PACK_M
     for k in prange(fpk.shape[0]):
+        h_i = fh[k]
         x0 = fpk[k, 0]
         x1 = fpk[k, 1]
         x2 = fpk[k, 2] if dim == 3 else 0.0
@@ -251,8 +262,9 @@ def density_gradient(fpk, grid, prm, out):
                     r1 = x1 - fpk[j, 1]
                     r2 = x2 - fpk[j, 2] if dim == 3 else 0.0
                     rr = r0 * r0 + r1 * r1 + r2 * r2
+                    h, ad, _, support2 = pair_smoothing(h_i, fh[j], prm.multi_h != 0, prm, dim)
                     if rr < support2 and rr > 0.0:
-                        fv = (wendland_c2_gradient_factor(math.sqrt(rr), prm.h, prm.alpha_d)
+                        fv = (wendland_c2_gradient_factor(math.sqrt(rr), h, ad)
                               * fpk[j, im] / fpk[j, irho])
                         m00 -= fv * r0 * r0
                         m01 -= fv * r0 * r1
@@ -292,16 +304,16 @@ def density_gradient(fpk, grid, prm, out):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def density_gradient_2d(fpk, grid, prm, out):
+def density_gradient_2d(fpk, fh, grid, prm, out):
     """:func:`density_gradient` written out for 2D, as the rates' pair loop is: the row loop
     keeps the coordinates in registers (the same sums in the same order, so the same
     result to the last bit)."""
-    support2 = 4.0 * prm.h * prm.h
     irho = 4 + PACK_RHO
     im = 4 + PACK_M
     dims = grid.dims
     rc = grid.reach
     for k in prange(fpk.shape[0]):
+        h_i = fh[k]
         x0 = fpk[k, 0]
         x1 = fpk[k, 1]
         rho_i = fpk[k, irho]
@@ -313,8 +325,9 @@ def density_gradient_2d(fpk, grid, prm, out):
                 r0 = x0 - fpk[j, 0]
                 r1 = x1 - fpk[j, 1]
                 rr = r0 * r0 + r1 * r1
+                h, ad, _, support2 = pair_smoothing(h_i, fh[j], prm.multi_h != 0, prm, 2)
                 if rr < support2 and rr > 0.0:
-                    fv = (wendland_c2_gradient_factor(math.sqrt(rr), prm.h, prm.alpha_d)
+                    fv = (wendland_c2_gradient_factor(math.sqrt(rr), h, ad)
                           * fpk[j, im] / fpk[j, irho])
                     m00 -= fv * r0 * r0
                     m01 -= fv * r0 * r1
@@ -332,7 +345,7 @@ def density_gradient_2d(fpk, grid, prm, out):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, active, out_rho):
+def shepard_density(pos, rho, mass, fh, bpos, brho, bvol, bh, grid, prm, active, out_rho):
     """Shepard density re-initialisation (paper eq. 3), kg/m³:
 
     ρ̃_i = Σ_j m_j W_ij / Σ_j (m_j / ρ_j) W_ij over fluid particles j (self included)
@@ -340,13 +353,14 @@ def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, active, out_rho
     does not cut the support.  Particles whose support is cut by the free surface
     (Σ_j V_j W_ij < 0.95, against ≈ 1 inside) keep their density: there the
     normalised average of a density gradient would shift towards the interior.
-    Frozen particles (``active`` 0, :mod:`.window`) keep theirs too.  out_rho is indexed
-    by particle; the cell lists must match the positions.
+    Frozen particles (``active`` 0, :mod:`.window`) keep theirs too.  fh, bh: the fluid's
+    and the walls' smoothing lengths (m; each pair's kernel is
+    :func:`~.smoothing.pair_smoothing`'s).  out_rho is indexed by particle; the cell lists must match the positions.
     """
     dim = pos.shape[1]
-    support2 = 4.0 * prm.h * prm.h
     for k in prange(pos.shape[0]):
         i = grid.f_order[k]
+        h_i = fh[i]
         if active[i] == 0:
             out_rho[i] = rho[i]
             continue
@@ -365,8 +379,9 @@ def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, active, out_rho
                     for d in range(dim):
                         dd = pos[i, d] - pos[j, d]
                         r2 += dd * dd
+                    h, ad, _, support2 = pair_smoothing(h_i, fh[j], prm.multi_h != 0, prm, dim)
                     if r2 < support2:
-                        w = wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d) * mass[j]
+                        w = wendland_c2(math.sqrt(r2), h, ad) * mass[j]
                         s += w
                         sv += w / rho[j]
                 a, e = row_span(grid.b_start, grid.dims, grid.reach, cx, row)
@@ -376,8 +391,9 @@ def shepard_density(pos, rho, mass, bpos, brho, bvol, grid, prm, active, out_rho
                     for d in range(dim):
                         dd = pos[i, d] - bpos[j, d]
                         r2 += dd * dd
+                    h, ad, _, support2 = pair_smoothing(h_i, bh[j], prm.multi_h != 0, prm, dim)
                     if r2 < support2:
-                        w = wendland_c2(math.sqrt(r2), prm.h, prm.alpha_d) * bvol[j]
+                        w = wendland_c2(math.sqrt(r2), h, ad) * bvol[j]
                         s += w * brho[j]
                         sv += w
         out_rho[i] = s / sv if sv >= 0.95 else rho[i]
@@ -388,6 +404,6 @@ def periodic_correction(f, b, grid, prm, scratch, step):
     """Apply the correction's periodic re-initialisation after step number ``step``
     (counted from 1): Shepard every ``prm.correction_every`` steps, nothing otherwise."""
     if prm.correction == CORRECTION_SHEPARD and step % prm.correction_every == 0:
-        shepard_density(f.pos, f.rho, f.mass, b.pos, b.rho, b.vol, grid, prm, f.active,
-                        scratch.sca)
+        shepard_density(f.pos, f.rho, f.mass, f.h, b.pos, b.rho, b.vol, b.h, grid, prm,
+                        f.active, scratch.sca)
         f.rho[:] = scratch.sca

@@ -1,9 +1,9 @@
 """Gauges: kernel (Shepard-normalised) averages of the fluid pressure at points.
 
 p_g = Σ_j p_j V_j W(|x_g − x_j|, h_g) / Σ_j V_j W(|x_g − x_j|, h_g),  h_g = Π h,
-V_j = m_j / ρ_j (Shepard 1968; the pressure gauge particles of Siemann &
-Groenenboom, §4.1).  A gauge is passive: it reads the fluid and writes only
-its own outputs.
+V_j = m_j / ρ_j, h the smoothing length of the resolution at the gauge (Shepard 1968;
+the pressure gauge particles of Siemann & Groenenboom, §4.1).  A gauge is passive: it
+reads the fluid and writes only its own outputs.
 """
 
 import math
@@ -67,11 +67,13 @@ def _gauge_sums(x, hg, pos, rho, mass, bpos, bp, bvol, bwet, walls, grid, prm):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def gauge_pressure(points, ratios, pos, rho, mass, bpos, bp, bvol, bwet, walls, grid, prm,
-                   dry_sum, out_p, out_sum):
+def gauge_pressure(points, gauge_h, ratios, pos, rho, mass, bpos, bp, bvol, bwet, walls, grid,
+                   prm, dry_sum, out_p, out_sum):
     """Gauge pressures (Pa, relative to p0) for every ratio Π and gauge point.
 
-    points : (G, dim) m; ratios : (R,) Π = h_g / h.  out_p, out_sum : (R, G);
+    points : (G, dim) m; gauge_h : (G,) m, the smoothing length h of the resolution at each
+    gauge (prm.h unless the scene has more than one spacing); ratios : (R,) Π = h_g / h.
+    out_p, out_sum : (R, G);
     out_p is NaN where the kernel sum Σ V W is below ``dry_sum`` (dry gauge).
     walls : 0 — fluid particles only (the paper's gauge); 1 — wetted wall and
     body particles too.  The cell lists must match the positions (true right
@@ -81,7 +83,7 @@ def gauge_pressure(points, ratios, pos, rho, mass, bpos, bp, bvol, bwet, walls, 
     for m in prange(ratios.shape[0] * ng):
         r = m // ng
         g = m % ng
-        s, sp = _gauge_sums(points[g], ratios[r] * prm.h, pos, rho, mass, bpos, bp, bvol, bwet,
+        s, sp = _gauge_sums(points[g], ratios[r] * gauge_h[g], pos, rho, mass, bpos, bp, bvol, bwet,
                             walls, grid, prm)
         out_sum[r, g] = s
         out_p[r, g] = sp / s if s >= dry_sum and s > 0.0 else np.nan

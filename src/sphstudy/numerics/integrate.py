@@ -8,7 +8,7 @@ Positions are exact to O(Δt²) per step and velocities/densities use the
 trapezoidal rule, so the scheme is second order with one evaluation per step.
 
 Time step (Monaghan 1992; Monaghan & Kos 1999):
-  Δt = CFL · min( min_i h / (c_i + max_j |μ_ij|),  min_i √(h / |a_i|) ), ≤ dt_max.
+  Δt = CFL · min( min_i h_i / (c_i + max_j |μ_ij|),  min_i √(h_i / |a_i|) ), ≤ dt_max.
 """
 
 import math
@@ -32,7 +32,8 @@ from .window import update_window
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def stable_time_step(f, prm):
-    """CFL-limited Δt (s) from the acoustic/viscous and the force criteria."""
+    """CFL-limited Δt (s) from the acoustic/viscous and the force criteria, each particle
+    with its own h (``Fluid.h``)."""
     dt_cv = np.inf
     dt_f = np.inf
     dim = f.acc.shape[1]
@@ -40,8 +41,9 @@ def stable_time_step(f, prm):
         a2 = 0.0
         for d in range(dim):
             a2 += f.acc[i, d] * f.acc[i, d]
-        dt_cv = min(dt_cv, prm.h / (f.cs[i] + f.mu[i]))
-        dt_f = min(dt_f, math.sqrt(prm.h / math.sqrt(a2 + 1e-300)))
+        h = f.h[i]
+        dt_cv = min(dt_cv, h / (f.cs[i] + f.mu[i]))
+        dt_f = min(dt_f, math.sqrt(h / math.sqrt(a2 + 1e-300)))
     return min(prm.cfl * min(dt_cv, dt_f), prm.dt_max)
 
 
@@ -174,6 +176,7 @@ def reorder_fluid(f, grid, scratch):
     gather(f.rho_half, order, scratch.sca)
     gather(f.drho, order, scratch.sca)
     gather(f.mass, order, scratch.sca)
+    gather(f.h, order, scratch.sca)
     gather(f.ids, order, scratch.idx)
     gather(f.active, order, scratch.idx)
     for k in range(order.shape[0]):
@@ -196,26 +199,27 @@ def evaluate_rates(f, b, grid, prm, scratch, reorder, shift):
                     grid.f_fill, grid.f_order, grid.sort_blocks)
     if reorder:
         reorder_fluid(f, grid, scratch)
-    pack_fluid(f.pos, f.vel, f.rho, f.mass, grid.f_order, prm, f.p, f.cs, f.packed)
-    wall_state(b.pos, b.vel, b.acc, b.vol, grid.b_order, f.packed, grid, prm, f.window, b.p,
-               b.rho, b.wet, b.packed)
+    pack_fluid(f.pos, f.vel, f.rho, f.mass, f.h, grid.f_order, prm, f.p, f.cs, f.packed,
+               f.h_rows)
+    wall_state(b.pos, b.vel, b.acc, b.vol, b.h, grid.b_order, f.packed, f.h_rows, grid, prm,
+               f.window, b.p, b.rho, b.wet, b.packed, b.h_rows)
     if prm.correction == CORRECTION_ANTUONO:
         if f.pos.shape[1] == 2:
-            density_gradient_2d(f.packed, grid, prm, f.grad_rho)
+            density_gradient_2d(f.packed, f.h_rows, grid, prm, f.grad_rho)
         else:
-            density_gradient(f.packed, grid, prm, f.grad_rho)
+            density_gradient(f.packed, f.h_rows, grid, prm, f.grad_rho)
     if f.pos.shape[1] == 2:
-        fluid_rates_2d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
+        fluid_rates_2d(f.packed, b.packed, f.h_rows, b.h_rows, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
                        f.support, f.wall_power, f.shift_grad, f.grad_rho, f.active)
     else:
-        fluid_rates_3d(f.packed, b.packed, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
+        fluid_rates_3d(f.packed, b.packed, f.h_rows, b.h_rows, grid, prm, shift, f.acc, f.drho, f.mu, f.wall_sum,
                        f.support, f.wall_power, f.shift_grad, f.grad_rho, f.active)
 
 
 @njit(cache=True)
 def evaluate_loads(f, b, bd, grid, prm):
     """Forces on every boundary particle, then the body totals."""
-    boundary_forces(b.packed, f.packed, grid.b_order, grid, prm, b.force)
+    boundary_forces(b.packed, f.packed, b.h_rows, f.h_rows, grid.b_order, grid, prm, b.force)
     body_loads(b, bd)
 
 
@@ -261,7 +265,7 @@ def advance(f, b, bd, grid, prm, scratch, t, t_end, max_steps, step0):
             f.wall_power, f.active, dt, prm)
         bd.work_in[0] += pw * dt
         if prm.surface_reset > 0.0:
-            free_surface_reset(f.rho, f.support, f.wall_sum, f.mass, f.active, prm)
+            free_surface_reset(f.rho, f.support, f.wall_sum, f.mass, f.h, f.active, prm)
         if prm.dynamic:
             correct_bodies(bd, dt, prm.g)
         periodic_correction(f, b, grid, prm, scratch, step0 + steps + 1)

@@ -24,10 +24,11 @@ from .smoothing import wendland_c2_gradient_factor
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
-    """EOS for every fluid particle, then its packed row in cell order.
+def pack_fluid(pos, vel, rho, mass, h, order, prm, out_p, out_cs, packed, h_rows):
+    """EOS for every fluid particle, then its packed row and smoothing length in cell order.
 
-    out_p (Pa) and out_cs (m/s) are indexed by particle; packed by sorted index.
+    out_p (Pa) and out_cs (m/s) are indexed by particle; packed and h_rows (m) by sorted
+    index.
     """
     dim = pos.shape[1]
     for k in prange(order.shape[0]):
@@ -42,6 +43,7 @@ def pack_fluid(pos, vel, rho, mass, order, prm, out_p, out_cs, packed):
         packed[k, 2 * dim + PACK_PR] = p / (rho[i] * rho[i])
         packed[k, 2 * dim + PACK_C] = c
         packed[k, 2 * dim + PACK_M] = mass[i]
+        h_rows[k] = h[i]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -60,7 +62,7 @@ def monaghan_viscosity(mu, rho_i, rho_j, cs_i, cs_j, alpha, prm):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, alpha, prm,
-                             wall_pair, un):
+                             wall_pair, un, h, alpha_d, eta2):
     """Scalar pair terms for one neighbour, independent of the dimension.
 
     ``alpha`` is the artificial-viscosity α of the pair: prm.alpha between fluid
@@ -68,19 +70,20 @@ def pair_momentum_continuity(r2, vr, rho_i, rho_j, pr_i, pr_j, cs_i, cs_j, m_j, 
     active correction may change an approaching pair's Π_ij
     (:func:`~.corrections.pair_dissipation`); un = (v_i − v_w) · n_w (m/s) is a wall
     pair's velocity along the wall's normal, for walls through the Riemann interface (0
-    otherwise).
+    otherwise).  h (m), alpha_d and eta2 (m²): the pair's kernel
+    (:func:`~.smoothing.pair_smoothing`).
 
     Returns (cm, dc, mu, F): dv_i/dt += cm r_ij (cm = −m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij) F),
     dρ_i/dt += dc (= m_j F v_ij·r_ij), |μ_ij| (m/s) for the viscous time step, and the
     Wendland C2 gradient factor F itself.
     """
     r = math.sqrt(r2)
-    f = wendland_c2_gradient_factor(r, prm.h, prm.alpha_d)
+    f = wendland_c2_gradient_factor(r, h, alpha_d)
     # Π_ij acts on approaching pairs only: evaluated for every pair with v_ij·r_ij clipped
     # at 0 (a receding pair gets exactly 0), without a branch on its sign, which a
     # disordered flow makes unpredictable
     vneg = min(vr, 0.0)
-    mu = prm.h * vneg / (r2 + prm.eta2)
+    mu = h * vneg / (r2 + eta2)
     # Monaghan's Π_ij = numerator / ρ̄, divided there: riemann adds its jump over the same
     # denominator (one division per pair for both)
     visc = pair_dissipation(prm, wall_pair, monaghan_numerator(mu, cs_i, cs_j, alpha, prm),

@@ -15,11 +15,11 @@ from numba import njit, prange
 
 from ..state import (CORRECTION_ANTUONO, CORRECTION_NONE, PACK_C, PACK_M, PACK_NORMAL, PACK_PR,
                      PACK_RHO)
-from .corrections import diffusion_active, diffusion_pair, diffusion_rate
+from .corrections import diffusion_active, diffusion_pair, diffusion_rate, diffusion_scale
 from .neighbors import cell_window, row_span, window_row
 from .pairs import pair_momentum_continuity
 from .shifting import shift_pair
-from .smoothing import wendland_c2
+from .smoothing import pair_smoothing, wendland_c2
 from .surface import wall_compression
 from .walls import wall_side_pr
 
@@ -31,12 +31,14 @@ N2, N3 = 4 + PACK_NORMAL, 6 + PACK_NORMAL
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims, alpha,
-                 prm, wall_pass, shift, sg, i, gd, k):
+def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, h_i, pk, hk, start, window, rc, dims,
+                 alpha, prm, wall_pass, shift, sg, i, gd, k, multi):
     """Σ over the neighbours of a point among one packed particle set (2D).
 
-    ``window`` is the point's :func:`~.neighbors.cell_window`.  Returns (ax, az, dρ, μmax,
-    Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1, W/kg; the last two (V_j = m_j/ρ_j:
+    ``window`` is the point's :func:`~.neighbors.cell_window`; h_i (m) the point's
+    smoothing length and hk the set's in cell order (read with ``multi``, prm.multi_h as
+    a literal, only: each pair's kernel is :func:`~.smoothing.pair_smoothing`'s).
+    Returns (ax, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) in m/s², kg/m³/s, m/s, 1, W/kg; the last two (V_j = m_j/ρ_j:
     the penetration check; a_ij · v_j: the power per unit fluid mass of the wall
     particles' forces, zero for fixed walls) are only formed when ``wall_pass``, except
     Σ V_j W_ij, which the fluid pass forms too when the free-surface clamp or reset is on
@@ -48,7 +50,6 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
     ``gd`` holds the renormalised density gradients in cell order (the point's own at row
     ``k``, :func:`~.corrections.density_gradient`).
     """
-    support2 = 4.0 * prm.h * prm.h
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
@@ -75,6 +76,7 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
             rx = xi - pk[j, 0]
             rz = zi - pk[j, 1]
             r2 = rx * rx + rz * rz
+            hij, ad, e2, support2 = pair_smoothing(h_i, hk[j], multi, prm, 2)
             if r2 < support2:
                 vr = (vxi - pk[j, 2]) * rx + (vzi - pk[j, 3]) * rz
                 if normal:
@@ -82,18 +84,18 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
                 cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R2], pr_i,
                                                           pk[j, P2], cs_i, pk[j, C2],
                                                           pk[j, M2], alpha, prm, wall_pass,
-                                                          un)
+                                                          un, hij, ad, e2)
                 ax += cm * rx
                 az += cm * rz
                 dr += dc
                 if diffuse:
                     if renorm:
                         gr = (gi0 + gd[j, 0]) * rx + (gi1 + gd[j, 1]) * rz
-                    cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i, pk[j, P2],
-                                         pk[j, M2], gr, prm)
+                    dd = diffusion_pair(fw, r2, rz, rho_i, pk[j, R2], p_i, pk[j, P2],
+                                        pk[j, M2], gr, prm)
+                    cd += dd * diffusion_scale(prm, hij) if multi else dd
                 if wall_pass or support:
-                    vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), prm.h,
-                                                              prm.alpha_d)
+                    vw += pk[j, M2] / pk[j, R2] * wendland_c2(math.sqrt(r2), hij, ad)
                 if wall_pass:
                     pw += cm * (rx * pk[j, 2] + rz * pk[j, 3])
                 if shift:
@@ -133,14 +135,13 @@ def _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dim
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window, rc, dims,
-                 alpha, prm, wall_pass, shift, sg, i, gd, k):
+def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, h_i, pk, hk, start, window, rc,
+                 dims, alpha, prm, wall_pass, shift, sg, i, gd, k, multi):
     """Σ over the neighbours of a point among one packed particle set (3D).
 
     Returns (ax, ay, az, dρ, μmax, Σ V_j W_ij, Σ a_ij · v_j) and fills the shifting sums
     as :func:`_sum_rows_2d`.
     """
-    support2 = 4.0 * prm.h * prm.h
     diffuse = prm.correction != CORRECTION_NONE and diffusion_active(prm, wall_pass)
     renorm = diffuse and prm.correction == CORRECTION_ANTUONO
     normal = wall_pass and prm.riemann_walls != 0
@@ -171,6 +172,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
                 ry = yi - pk[j, 1]
                 rz = zi - pk[j, 2]
                 r2 = rx * rx + ry * ry + rz * rz
+                hij, ad, e2, support2 = pair_smoothing(h_i, hk[j], multi, prm, 3)
                 if r2 < support2:
                     vr = (vxi - pk[j, 3]) * rx + (vyi - pk[j, 4]) * ry + (vzi - pk[j, 5]) * rz
                     if normal:
@@ -179,7 +181,7 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
                     cm, dc, mu, fw = pair_momentum_continuity(r2, vr, rho_i, pk[j, R3], pr_i,
                                                               pk[j, P3], cs_i, pk[j, C3],
                                                               pk[j, M3], alpha, prm,
-                                                              wall_pass, un)
+                                                              wall_pass, un, hij, ad, e2)
                     ax += cm * rx
                     ay += cm * ry
                     az += cm * rz
@@ -188,11 +190,11 @@ def _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i, pk, start, window
                         if renorm:
                             gr = ((gi0 + gd[j, 0]) * rx + (gi1 + gd[j, 1]) * ry
                                   + (gi2 + gd[j, 2]) * rz)
-                        cd += diffusion_pair(fw, r2, rz, rho_i, pk[j, R3], p_i,
-                                             pk[j, P3], pk[j, M3], gr, prm)
+                        dd = diffusion_pair(fw, r2, rz, rho_i, pk[j, R3], p_i,
+                                            pk[j, P3], pk[j, M3], gr, prm)
+                        cd += dd * diffusion_scale(prm, hij) if multi else dd
                     if wall_pass or support:
-                        vw += pk[j, M3] / pk[j, R3] * wendland_c2(math.sqrt(r2), prm.h,
-                                                                  prm.alpha_d)
+                        vw += pk[j, M3] / pk[j, R3] * wendland_c2(math.sqrt(r2), hij, ad)
                     if wall_pass:
                         pw += cm * (rx * pk[j, 3] + ry * pk[j, 4] + rz * pk[j, 5])
                     if shift:
@@ -260,7 +262,7 @@ def _freeze(i, acc, drho, mu_out, wall_sum, support, wall_power):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
+def fluid_rates_2d(fpk, bpk, fh, bh, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
                    wall_power, shift_grad, grad_rho, active):
     """Fill acc (m/s²), drho (kg/m³/s), mu_out (m/s) from fluid and wall neighbours (2D),
     wall_sum = Σ_b V_b W_ib over the wall neighbours (penetration check), support =
@@ -274,7 +276,8 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
     renormalised density gradients in cell order, read by ``antuono`` only.  A frozen
     particle (``active`` 0, :mod:`.window`) gets zero rates; it is still a neighbour.
 
-    fpk, bpk : packed fluid and wall rows in cell order.  Outputs are indexed by
+    fpk, bpk : packed fluid and wall rows in cell order; fh, bh : their smoothing lengths
+    (m) in the same order (``h_rows``).  Outputs are indexed by
     particle (grid.f_order) and passed separately: numba's prange does not
     write through NamedTuple attributes.
     """
@@ -293,14 +296,27 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
         pr_i = fpk[k, P2]
         cs_i = fpk[k, C2]
         window = cell_window(xi, zi, 0.0, 2, grid.lo, grid.inv_cell, dims, rc)
-        ax, az, dr, mu, vf, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, fpk,
-                                            grid.f_start, window, rc, dims, prm.alpha, prm,
-                                            False, shift, shift_grad, i, grad_rho, k)
+        h_i = fh[k]
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, bpk,
-                                                grid.b_start, window, rc, dims,
-                                                prm.alpha_wall, prm, True, shift,
-                                                shift_grad, i, grad_rho, k)
+        # the same sums with the per-particle h as a literal: two specialised loops
+        if prm.multi_h:
+            ax, az, dr, mu, vf, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, h_i, fpk,
+                                                fh, grid.f_start, window, rc, dims, prm.alpha,
+                                                prm, False, shift, shift_grad, i, grad_rho, k,
+                                                True)
+            bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, h_i,
+                                                    bpk, bh, grid.b_start, window, rc, dims,
+                                                    prm.alpha_wall, prm, True, shift,
+                                                    shift_grad, i, grad_rho, k, True)
+        else:
+            ax, az, dr, mu, vf, _ = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, pr_i, cs_i, h_i, fpk,
+                                                fh, grid.f_start, window, rc, dims, prm.alpha,
+                                                prm, False, shift, shift_grad, i, grad_rho, k,
+                                                False)
+            bx, bz, bdr, bmu, vw, pw = _sum_rows_2d(xi, zi, vxi, vzi, rho_i, prw, cs_i, h_i,
+                                                    bpk, bh, grid.b_start, window, rc, dims,
+                                                    prm.alpha_wall, prm, True, shift,
+                                                    shift_grad, i, grad_rho, k, False)
         acc[i, 0] = ax + bx
         acc[i, 1] = az + bz - prm.g
         drho[i] = dr + wall_compression(bdr, vf + vw, prm)
@@ -311,7 +327,7 @@ def fluid_rates_2d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def fluid_rates_3d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
+def fluid_rates_3d(fpk, bpk, fh, bh, grid, prm, shift, acc, drho, mu_out, wall_sum, support,
                    wall_power, shift_grad, grad_rho, active):
     """As :func:`fluid_rates_2d` in 3D."""
     dims = grid.dims
@@ -331,15 +347,28 @@ def fluid_rates_3d(fpk, bpk, grid, prm, shift, acc, drho, mu_out, wall_sum, supp
         pr_i = fpk[k, P3]
         cs_i = fpk[k, C3]
         window = cell_window(xi, yi, zi, 3, grid.lo, grid.inv_cell, dims, rc)
-        ax, ay, az, dr, mu, vf, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i, cs_i,
-                                                fpk, grid.f_start, window, rc, dims,
-                                                prm.alpha, prm, False, shift, shift_grad, i,
-                                                grad_rho, k)
+        h_i = fh[k]
         prw = wall_side_pr(pr_i * rho_i * rho_i, rho_i, prm)
-        bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
-                                                    cs_i, bpk, grid.b_start, window, rc, dims,
-                                                    prm.alpha_wall, prm, True, shift,
-                                                shift_grad, i, grad_rho, k)
+        if prm.multi_h:
+            ax, ay, az, dr, mu, vf, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i,
+                                                    cs_i, h_i, fpk, fh, grid.f_start, window,
+                                                    rc, dims, prm.alpha, prm, False, shift,
+                                                    shift_grad, i, grad_rho, k, True)
+            bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
+                                                        cs_i, h_i, bpk, bh, grid.b_start,
+                                                        window, rc, dims, prm.alpha_wall, prm,
+                                                        True, shift, shift_grad, i, grad_rho,
+                                                        k, True)
+        else:
+            ax, ay, az, dr, mu, vf, _ = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, pr_i,
+                                                    cs_i, h_i, fpk, fh, grid.f_start, window,
+                                                    rc, dims, prm.alpha, prm, False, shift,
+                                                    shift_grad, i, grad_rho, k, False)
+            bx, by, bz, bdr, bmu, vw, pw = _sum_rows_3d(xi, yi, zi, vxi, vyi, vzi, rho_i, prw,
+                                                        cs_i, h_i, bpk, bh, grid.b_start,
+                                                        window, rc, dims, prm.alpha_wall, prm,
+                                                        True, shift, shift_grad, i, grad_rho,
+                                                        k, False)
         acc[i, 0] = ax + bx
         acc[i, 1] = ay + by
         acc[i, 2] = az + bz - prm.g

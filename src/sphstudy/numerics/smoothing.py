@@ -41,3 +41,25 @@ def wendland_c2_gradient_factor(r, h, alpha_d):
         return 0.0
     w = 1.0 - 0.5 * q
     return (-5.0 * alpha_d / (h * h)) * (w * w * w)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pair_smoothing(h_i, h_j, multi, prm, dim):
+    """Kernel of a pair: (h_ij m, α_D(h_ij) 1/m^dim, η² = 0.01 h_ij² m², support² 4 h_ij² m²).
+
+    With a smoothing length per particle (``multi``: ``prm.multi_h``, passed as a literal
+    by the hot loops, so that the uniform path compiles to the loop it always was) the pair
+    uses the mean
+    h_ij = (h_i + h_j)/2, which keeps ∇_i W_ij = −∇_j W_ji, so the pair forces stay
+    antisymmetric and momentum is conserved across a change of resolution (Monaghan 2005,
+    Rep. Prog. Phys. 68, §2.7).  Otherwise every pair has prm.h and the constants come from
+    ``prm`` unchanged (loop-invariant in the pair loops).
+    """
+    if multi:
+        h = 0.5 * (h_i + h_j)
+        if dim == 2:
+            ad = 7.0 / (4.0 * math.pi * h * h)
+        else:
+            ad = 21.0 / (16.0 * math.pi * h * h * h)
+        return h, ad, 0.01 * h * h, 4.0 * h * h
+    return prm.h, prm.alpha_d, prm.eta2, 4.0 * prm.h * prm.h

@@ -58,15 +58,18 @@ def wall_compression(rate, support, prm):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def free_surface_reset(rho, support, wall_sum, mass, active, prm):
-    """Clip ρ_i (kg/m³) to [ρ0, ρ(p0 + ρ0 g 2h)], so 0 ≤ p_i − p0 ≤ ρ0 g 2h (Pa), on
+def free_surface_reset(rho, support, wall_sum, mass, h, active, prm):
+    """Clip ρ_i (kg/m³) to [ρ0, ρ(p0 + ρ0 g 2h_i)], so 0 ≤ p_i − p0 ≤ ρ0 g 2h_i (Pa), on
     every fluid particle whose kernel support σ_i = ``support`` + ``wall_sum`` (1, of the
-    step's evaluation) is below prm.surface_reset; frozen (``active`` 0) and retired
-    (``mass`` 0) particles are left as they are.  Returns the number of particles whose
-    density it changed."""
+    step's evaluation) is below prm.surface_reset; h_i (m) is the particle's smoothing
+    length (``h``, read with ``prm.multi_h``); frozen (``active`` 0) and retired (``mass``
+    0) particles are left as they are.  Returns the number of particles whose density it
+    changed."""
     rho_cap = tait_density(prm.p0 + prm.rho0 * prm.g * 2.0 * prm.h, prm)
     n = 0
     for i in prange(rho.shape[0]):
+        if prm.multi_h:
+            rho_cap = tait_density(prm.p0 + prm.rho0 * prm.g * 2.0 * h[i], prm)
         if (active[i] != 0 and mass[i] > 0.0 and (rho[i] > rho_cap or rho[i] < prm.rho0)
                 and support[i] + wall_sum[i] < prm.surface_reset):
             rho[i] = min(max(rho[i], prm.rho0), rho_cap)

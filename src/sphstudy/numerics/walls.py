@@ -22,7 +22,7 @@ from ..state import PACK_C, PACK_M, PACK_NORMAL, PACK_PR, PACK_RHO
 from .eos import tait_density, tait_pressure
 from .neighbors import cell_window, row_span, window_row
 from .pairs import pair_momentum_continuity
-from .smoothing import wendland_c2
+from .smoothing import pair_smoothing, wendland_c2
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -36,13 +36,14 @@ def wall_side_pr(p_i, rho_i, prm):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _wall_sums(x0, x1, x2, dim, fpk, f_start, lo, inv_cell, dims, reach, h, alpha_d):
+def _wall_sums(x0, x1, x2, h_w, dim, fpk, fh, f_start, lo, inv_cell, dims, reach, prm, multi):
     """Σ_f W_wf, Σ_f p_f W_wf and Σ_f ρ_f r_wf W_wf (3 components, unused ones 0) at point
-    (x0, x1[, x2]) (m), over the packed fluid rows ``fpk`` of the cell list (f_start, lo,
-    inv_cell, dims, reach); h (m) and alpha_d: the kernel's.  The grid comes as its
+    (x0, x1[, x2]) (m) of smoothing length h_w (m), over the packed fluid rows ``fpk`` (their
+    smoothing lengths ``fh``) of the cell list (f_start, lo, inv_cell, dims, reach); each
+    pair's kernel is :func:`~.smoothing.pair_smoothing`'s (``multi``: prm.multi_h as a
+    literal).  The grid comes as its
     arrays, not as the Grid tuple: handed the tuple inside the parallel loop, the same sum
     ran measurably slower (docs/accuracy.md, "The cost per pair in 3D")."""
-    support2 = 4.0 * h * h
     cx, y_lo, y_hi, z_lo, z_hi = cell_window(x0, x1, x2, dim, lo, inv_cell, dims, reach)
     irho = 2 * dim + PACK_RHO
     ipr = 2 * dim + PACK_PR
@@ -61,6 +62,7 @@ def _wall_sums(x0, x1, x2, dim, fpk, f_start, lo, inv_cell, dims, reach, h, alph
                 if dim == 3:
                     r2 = x2 - fpk[j, 2]
                 rr = r0 * r0 + r1 * r1 + r2 * r2
+                h, alpha_d, _, support2 = pair_smoothing(h_w, fh[j], multi, prm, dim)
                 if rr < support2:
                     wk = wendland_c2(math.sqrt(rr), h, alpha_d)
                     rho = fpk[j, irho]
@@ -74,8 +76,9 @@ def _wall_sums(x0, x1, x2, dim, fpk, f_start, lo, inv_cell, dims, reach, h, alph
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _pack_wall(kb, w, bpos, bvel, bvol, p, rho, bpk, prm):
-    """Row kb of the packed walls from wall particle w's state p (Pa), ρ (kg/m³)."""
+def _pack_wall(kb, w, bpos, bvel, bvol, bh, p, rho, bpk, bh_rows, prm):
+    """Row kb of the packed walls (and of their smoothing lengths bh_rows, m) from wall
+    particle w's state p (Pa), ρ (kg/m³)."""
     dim = bpos.shape[1]
     _, c = tait_pressure(rho, prm)
     for d in range(dim):
@@ -85,18 +88,20 @@ def _pack_wall(kb, w, bpos, bvel, bvol, p, rho, bpk, prm):
     bpk[kb, 2 * dim + PACK_PR] = p / (rho * rho)
     bpk[kb, 2 * dim + PACK_C] = c
     bpk[kb, 2 * dim + PACK_M] = rho * bvol[w]
+    bh_rows[kb] = bh[w]
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, out_rho, out_wet,
-               bpk):
+def wall_state(bpos, bvel, bacc, bvol, bh, b_order, fpk, fh, grid, prm, window, out_p, out_rho,
+               out_wet, bpk, bh_rows):
     """Adami et al. (2012) eq. 27 wall pressure p_w (Pa) and ρ_w (kg/m³), then packed wall rows.
 
     A wall particle with no fluid in its support gets p_w = p0, ρ_w = ρ0; p_w is
     floored at prm.p_wall_min (walls carry no tension).  With ``prm.riemann_walls`` the
     row also carries the wall's normal towards the fluid (module docstring).  Loops over walls in cell order: out_p,
     out_rho and out_wet (1 where fluid is within 2h, else 0) are indexed by particle, bpk
-    by sorted index.  Only walls within 2h of the active window's x-range ``window`` (m,
+    and bh_rows (the smoothing lengths bh, m) by sorted index; fh: the fluid rows' smoothing
+    lengths (m).  Only walls within 2h of the active window's x-range ``window`` (m,
     :mod:`.window`) are updated: the others, seen by frozen fluid alone, keep their last
     p_w, ρ_w and wet mark and are packed with a zero normal.
     """
@@ -107,15 +112,20 @@ def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, o
     for kb in prange(b_order.shape[0]):
         w = b_order[kb]
         if bpos[w, 0] < lo or bpos[w, 0] > hi:
-            _pack_wall(kb, w, bpos, bvel, bvol, out_p[w], out_rho[w], bpk, prm)
+            _pack_wall(kb, w, bpos, bvel, bvol, bh, out_p[w], out_rho[w], bpk, bh_rows, prm)
             if prm.riemann_walls:
                 for d in range(dim):
                     bpk[kb, inorm + d] = 0.0
             continue
         x2 = bpos[w, 2] if dim == 3 else 0.0
-        sw, spw, s0, s1, s2 = _wall_sums(bpos[w, 0], bpos[w, 1], x2, dim, fpk, grid.f_start,
-                                         grid.lo, grid.inv_cell, grid.dims, grid.reach,
-                                         prm.h, prm.alpha_d)
+        if prm.multi_h:
+            sw, spw, s0, s1, s2 = _wall_sums(bpos[w, 0], bpos[w, 1], x2, bh[w], dim, fpk, fh,
+                                             grid.f_start, grid.lo, grid.inv_cell, grid.dims,
+                                             grid.reach, prm, True)
+        else:
+            sw, spw, s0, s1, s2 = _wall_sums(bpos[w, 0], bpos[w, 1], x2, bh[w], dim, fpk, fh,
+                                             grid.f_start, grid.lo, grid.inv_cell, grid.dims,
+                                             grid.reach, prm, False)
         if sw > 0.0:
             # (g − a_w)·Σ ρ r W with g = (0, …, −g)
             if dim == 2:
@@ -129,7 +139,7 @@ def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, o
         out_p[w] = p
         out_rho[w] = rho
         out_wet[w] = 1.0 if sw > 0.0 else 0.0
-        _pack_wall(kb, w, bpos, bvel, bvol, p, rho, bpk, prm)
+        _pack_wall(kb, w, bpos, bvel, bvol, bh, p, rho, bpk, bh_rows, prm)
         if prm.riemann_walls:
             s_norm = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2)
             inv = -1.0 / s_norm if s_norm > 0.0 else 0.0
@@ -140,12 +150,13 @@ def wall_state(bpos, bvel, bacc, bvol, b_order, fpk, grid, prm, window, out_p, o
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, fpk, grid, prm):
+def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, h_w, fpk, fh, grid,
+                prm, multi):
     """Σ_f −m_f cm_fw r_fw (N, N/m in 2D) on a boundary particle at (x0, x1, x2) m moving
-    at (v0, v1, v2) m/s, with normal (n0, n1, n2) (``prm.riemann_walls``) and packed state
-    ρ_w, p_w/ρ_w², c_w, m_w; the unused third components are 0 in 2D."""
+    at (v0, v1, v2) m/s, with normal (n0, n1, n2) (``prm.riemann_walls``), packed state
+    ρ_w, p_w/ρ_w², c_w, m_w and smoothing length h_w (m; the fluid rows' are fh; ``multi``:
+    prm.multi_h as a literal); the unused third components are 0 in 2D."""
     dim = grid.lo.shape[0]
-    support2 = 4.0 * prm.h * prm.h
     irho = 2 * dim + PACK_RHO
     ipr = 2 * dim + PACK_PR
     ic = 2 * dim + PACK_C
@@ -164,6 +175,8 @@ def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, fpk,
                 r1 = fpk[j, 1] - x1
                 r2 = fpk[j, 2] - x2 if dim == 3 else 0.0
                 rr = r0 * r0 + r1 * r1 + r2 * r2
+                # the pair as the fluid's pass forms it (fluid first): the same kernel
+                h, ad, e2, support2 = pair_smoothing(fh[j], h_w, multi, prm, dim)
                 if rr < support2:
                     u0 = fpk[j, dim] - v0
                     u1 = fpk[j, dim + 1] - v1
@@ -174,7 +187,8 @@ def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, fpk,
                     un = u0 * n0 + u1 * n1 + u2 * n2 if prm.riemann_walls else 0.0
                     cm, _, _, _ = pair_momentum_continuity(rr, vr, rho_f, rho_w, prw, pr_w,
                                                            fpk[j, ic], cs_w, m_w,
-                                                           prm.alpha_wall, prm, True, un)
+                                                           prm.alpha_wall, prm, True, un,
+                                                           h, ad, e2)
                     s = -fpk[j, im] * cm
                     f0 += s * r0
                     f1 += s * r1
@@ -183,13 +197,13 @@ def _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w, fpk,
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
+def boundary_forces(bpk, fpk, bh_rows, fh, b_order, grid, prm, out_force):
     """Hydrodynamic force (N, N/m in 2D) on every boundary particle from its fluid neighbours.
 
     f_w = Σ_f −m_f cm_fw r_fw with the same pair term cm as the fluid's
     momentum equation (fluid argument first), so the loads on walls and bodies
-    are exactly the reaction of what the fluid feels.  out_force is indexed by
-    particle.
+    are exactly the reaction of what the fluid feels.  bh_rows, fh: the smoothing lengths
+    (m) of the packed rows.  out_force is indexed by particle.
 
     Symmetry planes (``prm.sym_on``, ``prm.sym_at``): a body or wall particle on the
     fluid's side of a plane and within 2h of it also carries the load of the mirrored fluid
@@ -226,8 +240,13 @@ def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
         pr_w = bpk[kb, ipr]
         cs_w = bpk[kb, ic]
         m_w = bpk[kb, im]
-        f0, f1, f2 = _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w,
-                                 fpk, grid, prm)
+        h_w = bh_rows[kb]
+        if prm.multi_h:
+            f0, f1, f2 = _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w,
+                                     h_w, fpk, fh, grid, prm, True)
+        else:
+            f0, f1, f2 = _fluid_load(x0, x1, x2, v0, v1, v2, n0, n1, n2, rho_w, pr_w, cs_w, m_w,
+                                     h_w, fpk, fh, grid, prm, False)
         # bit d of ``near``: the plane of axis d is within 2h (planes are on horizontal
         # axes only: x in 2D, x or y in 3D)
         near = 0
@@ -243,7 +262,8 @@ def boundary_forces(bpk, fpk, b_order, grid, prm, out_force):
             g0, g1, g2 = _fluid_load(x0 if s0 > 0.0 else 2.0 * at0 - x0,
                                      x1 if s1 > 0.0 else 2.0 * at1 - x1, x2,
                                      s0 * v0, s1 * v1, v2, s0 * n0, s1 * n1, n2,
-                                     rho_w, pr_w, cs_w, m_w, fpk, grid, prm)
+                                     rho_w, pr_w, cs_w, m_w, h_w, fpk, fh, grid, prm,
+                                     prm.multi_h != 0)
             f0 += s0 * g0
             f1 += s1 * g1
             f2 += g2

@@ -82,7 +82,8 @@ class BodySpec:
 
     local : (n, dim) m particle positions in the body frame (relative to the
     reference point); position : (dim,) m initial reference point; angle : rad
-    initial pitch (counter-clockwise in the x–z plane).
+    initial pitch (counter-clockwise in the x–z plane); spacing : (n,) m each particle's
+    spacing Δx (its volume Δx^dim, its h = h_factor Δx), None: the scene's ``spacing``.
     """
 
     name: str
@@ -90,15 +91,21 @@ class BodySpec:
     position: np.ndarray
     angle: float = 0.0
     motion: Motion = field(default_factory=Motion)
+    spacing: np.ndarray | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
 class GaugeSpec:
-    """A passive pressure gauge: world position (body = −1) or body-frame position."""
+    """A passive pressure gauge: world position (body = −1) or body-frame position.
+
+    spacing : m, the particle spacing Δx at the gauge, whose h = h_factor Δx the gauge's
+    size h_g = Π h is measured in; None: the scene's ``spacing``.
+    """
 
     name: str
     position: np.ndarray
     body: int = -1
+    spacing: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -167,6 +174,11 @@ class SceneDescription:
     anywhere else it stops the run (default: never retired).  window : an active window
     (:class:`WindowSpec`) outside which the fluid is frozen; None: all fluid is integrated.
     symmetry : the model's symmetry planes (:class:`SymmetryPlane`, one per axis at most).
+
+    More than one resolution: ``fluid_spacing`` (n,) and ``wall_spacing`` (nb_wall,) m give
+    each particle its own spacing Δx (mass ρ Δx^dim, volume Δx^dim, smoothing length
+    h_factor Δx; bodies: :class:`BodySpec` ``spacing``); ``spacing`` is then the largest of
+    them.  None: every particle has ``spacing``.
     """
 
     name: str
@@ -188,6 +200,24 @@ class SceneDescription:
     spray_z: float = float("inf")
     window: WindowSpec | None = None
     symmetry: tuple = ()
+    fluid_spacing: np.ndarray | None = None
+    wall_spacing: np.ndarray | None = None
+
+    @property
+    def multi_resolution(self) -> bool:
+        """Whether the particles have more than one spacing."""
+        parts = [self.fluid_spacing, self.wall_spacing] + [b.spacing for b in self.bodies]
+        return any(a is not None and np.any(np.asarray(a) != self.spacing) for a in parts)
+
+    def particle_spacings(self) -> tuple[np.ndarray, np.ndarray]:
+        """(fluid (n,), boundary (n_boundary,)) m: every particle's spacing Δx, the walls'
+        first, then each body's in order."""
+        def each(a, n):
+            return np.full(n, self.spacing) if a is None else np.asarray(a, dtype=np.float64)
+        fluid = each(self.fluid_spacing, self.n_fluid)
+        bound = [each(self.wall_spacing, self.n_wall)]
+        bound += [each(b.spacing, b.local.shape[0]) for b in self.bodies]
+        return fluid, np.concatenate(bound) if bound else np.zeros(0)
 
     @property
     def n_fluid(self) -> int:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..fields import ConfigError, spec
-from ..geometry import lattice_block, wall_layers, wall_shell
+from ..geometry import lattice_block, refine_cells, wall_layers, wall_shell
 from .base import GaugeSpec, Scene, SceneDescription, SegmentSpec, SolverSettings, frozen_array
 
 
@@ -24,6 +24,10 @@ class HydrostaticParams:
     ratios: tuple = spec((1.0, 2.0, 4.0), "gauge size ratios Π = hg/h", lo=1.0, hi=20.0)
     segment_length: float = spec(0.25, "edge of the contact panels tiling the tank bottom", "m",
                                  lo=0.0, hi=100.0, lo_open=True)
+    refine_depth: float = spec(0.0, "depth of a surface layer of finer particles, spacing "
+                               "Δx / refine_ratio (0: none; a multiple of Δx, < depth)", "m",
+                               lo=0.0, hi=100.0)
+    refine_ratio: int = spec(2, "Δx over the fine layer's spacing", choices=(2, 3, 4))
 
 
 def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDescription:
@@ -34,7 +38,10 @@ def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDesc
     centre line 0.25 H, 0.5 H, 0.75 H below the surface, gauge BOTTOM on the
     tank bottom; contact panels of edge ``segment_length`` tile the bottom.  Walls rise 4Δx above the surface;
     the domain box is the tank plus half a depth of headroom.  The expected
-    flow speed u_max = √(2 g H) sets c0 (the free-fall speed over H).
+    flow speed u_max = √(2 g H) sets c0 (the free-fall speed over H).  With
+    ``refine_depth`` > 0 the cells of the top ``refine_depth`` hold ``refine_ratio``^dim
+    particles of spacing Δx / ``refine_ratio`` each (:func:`~sphstudy.geometry.refine_cells`):
+    the still tank across a change of resolution, with the fine gauges in it.
     """
     dx = p.spacing
     g = solver.gravity
@@ -43,10 +50,21 @@ def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDesc
     hi = np.full(d, p.width)
     hi[-1] = p.depth
     fluid = lattice_block(lo, hi, dx)
+    fine = dx / p.refine_ratio
+    fluid_dx = None
+    if p.refine_depth > 0.0:
+        fluid, fluid_dx = refine_cells(fluid, dx, fluid[:, -1] > p.depth - p.refine_depth,
+                                       p.refine_ratio)
     tank_hi = hi.copy()
     tank_hi[-1] = p.depth + 4 * dx
     layers = wall_layers(solver.h_factor * dx, dx)
     walls = wall_shell(lo, tank_hi, dx, layers)
+    wall_dx = None
+    if p.refine_depth > 0.0:
+        # the side walls beside the fine layer are as fine as it: a coarse wall particle
+        # would face ratio^(dim-1) fine fluid particles and let them pass between its rows
+        walls, wall_dx = refine_cells(walls, dx, walls[:, -1] > p.depth - p.refine_depth,
+                                      p.refine_ratio)
     pad = (layers + 1) * dx
     dom_lo = lo - pad
     dom_hi = tank_hi + pad
@@ -57,7 +75,9 @@ def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDesc
     for name, frac in (("P025", 0.25), ("P050", 0.5), ("P075", 0.75), ("BOTTOM", 1.0)):
         x = centre.copy()
         x[-1] = p.depth * (1.0 - frac)
-        gauges.append(GaugeSpec(name=name, position=frozen_array(x)))
+        in_fine = p.refine_depth > 0.0 and frac * p.depth < p.refine_depth
+        gauges.append(GaugeSpec(name=name, position=frozen_array(x),
+                                spacing=fine if in_fine else None))
     return SceneDescription(
         name="hydrostatic", gauges=tuple(gauges), ratios=tuple(p.ratios),
         segments=bottom_segments(walls, p.width, p.segment_length), dimension=d, spacing=dx,
@@ -65,7 +85,9 @@ def build_hydrostatic(p: HydrostaticParams, solver: SolverSettings) -> SceneDesc
         fluid_depth=frozen_array(depth), wall_pos=frozen_array(walls),
         domain_lo=frozen_array(dom_lo), domain_hi=frozen_array(dom_hi),
         u_max=math.sqrt(2 * g * p.depth), end_time=20.0 * math.sqrt(p.depth / g),
-        sample_rate=50.0 / math.sqrt(p.depth / g) / 10.0)
+        sample_rate=50.0 / math.sqrt(p.depth / g) / 10.0,
+        fluid_spacing=None if fluid_dx is None else frozen_array(fluid_dx),
+        wall_spacing=None if wall_dx is None else frozen_array(wall_dx))
 
 
 def bottom_segments(walls: np.ndarray, width: float, edge: float) -> tuple:
@@ -106,6 +128,12 @@ class Hydrostatic(Scene):
         if p.depth / p.spacing < 4 or p.width / p.spacing < 4:
             raise ConfigError(f"field 'spacing' = {p.spacing!r}: must resolve depth and width "
                               f"with at least 4 particles, i.e. <= {min(p.depth, p.width) / 4} m")
+        if p.refine_depth > 0.0:
+            n = p.refine_depth / p.spacing
+            if abs(n - round(n)) > 1e-6 * n or round(n) >= round(p.depth / p.spacing):
+                raise ConfigError(f"field 'refine_depth' = {p.refine_depth!r}: must be a whole "
+                                  f"number of spacings ({p.spacing!r} m) below depth = "
+                                  f"{p.depth!r} m, or 0")
         # the lattice rounds to whole particles: a spacing that does not divide the tank
         # moves the free surface off `depth`, and the reference depth with it
         for name in ("depth", "width"):
