@@ -12,8 +12,8 @@ import numba
 import numpy as np
 
 from .config import SolverConfig
-from .fields import ConfigError
 from .diagnostics import SimulationDiverged, diagnose
+from .fields import ConfigError
 from .numerics.bodies import body_accelerations, place_body_particles
 from .numerics.checks import fluid_energies
 from .numerics.eos import tait_density_array
@@ -52,8 +52,9 @@ def sound_speed(cfg: SolverConfig, u_max: float) -> float:
 def acoustic_time_step(cfg: SolverConfig, scene: SceneDescription) -> float:
     """Acoustic time step CFL · h / c0 (s) of ``scene`` under ``cfg``, with the h of its
     finest particles."""
-    spacing = min(float(np.min(a)) if a.size else scene.spacing
-                  for a in scene.particle_spacings()) if scene.multi_resolution else scene.spacing
+    spacing = scene.spacing
+    if scene.multi_resolution:
+        spacing = float(np.concatenate(scene.particle_spacings()).min())
     return cfg.cfl * cfg.h_factor * spacing / sound_speed(cfg, scene.u_max)
 
 
@@ -68,25 +69,25 @@ def resolution_params(scene: SceneDescription, cfg: SolverConfig) -> dict:
     """``multi_h`` of :class:`~sphstudy.state.Params`: 1 when the scene's particles have
     more than one spacing, after checking them (each spacing in (0, ``scene.spacing``],
     one per particle; gauges' in the same range) and that the solver settings support
-    it; ValueError naming the field otherwise."""
+    it; :class:`~sphstudy.fields.ConfigError` naming the field otherwise."""
     if not scene.multi_resolution:
         return {"multi_h": 0}
     fluid, bound = scene.particle_spacings()
     for name, a, n in (("fluid_spacing", fluid, scene.n_fluid),
                        ("wall_spacing/body spacing", bound, scene.n_boundary)):
         if a.shape != (n,):
-            raise ConfigError(f"scene {scene.name!r}: {name} must have one value per particle "
-                             f"({n}), got shape {a.shape}")
+            raise ConfigError(f"scene {scene.name!r}: {name} must have one value per "
+                              f"particle ({n}), got shape {a.shape}")
         if a.size and not (np.all(a > 0.0) and np.all(a <= scene.spacing)):
             raise ConfigError(f"scene {scene.name!r}: {name} must lie in (0, spacing = "
-                             f"{scene.spacing:g}] m, got [{a.min():g}, {a.max():g}]")
+                              f"{scene.spacing:g}] m, got [{a.min():g}, {a.max():g}]")
     for g in scene.gauges:
         if g.spacing is not None and not 0.0 < g.spacing <= scene.spacing:
             raise ConfigError(f"scene {scene.name!r}: gauge {g.name!r} spacing must lie in "
-                             f"(0, {scene.spacing:g}] m, got {g.spacing:g}")
+                              f"(0, {scene.spacing:g}] m, got {g.spacing:g}")
     if cfg.shifting > 0.0:
         raise ConfigError(f"field 'shifting' = {cfg.shifting!r}: must be 0 in a scene with "
-                         "more than one particle spacing (shifting assumes one Δx)")
+                          "more than one particle spacing (shifting assumes one Δx)")
     return {"multi_h": 1}
 
 
@@ -148,7 +149,8 @@ def make_params(scene: SceneDescription, cfg: SolverConfig) -> Params:
         rho_lo=cfg.rho0 * (1.0 - min(cfg.density_band, 0.999)),
         rho_hi=cfg.rho0 * (1.0 + cfg.density_band), wall_sum_max=cfg.wall_sum_limit,
         v2_max=(cfg.speed_limit * c0) ** 2, energy_ratio=cfg.energy_limit,
-        energy_floor=ENERGY_FLOOR * 0.5 * cfg.rho0 * fluid_volume(scene) * scene.u_max ** 2, ek0=0.0, ep0=0.0, ee0=0.0,
+        energy_floor=ENERGY_FLOOR * 0.5 * cfg.rho0 * fluid_volume(scene) * scene.u_max ** 2,
+        ek0=0.0, ep0=0.0, ee0=0.0,
         p_wall_min=cfg.p0 + cfg.wall_min_pressure,
         p_min=cfg.cavitation_pressure,
         rho_cav=float(tait_density_array(cfg.cavitation_pressure, rho0=cfg.rho0, B=B,
