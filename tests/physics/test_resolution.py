@@ -13,12 +13,14 @@ import numpy as np
 import pytest
 
 from sphstudy.config import make_run_config
+from sphstudy.fields import ConfigError
 from sphstudy.geometry import lattice_block, refine_cells
 from sphstudy.numerics.integrate import evaluate_loads, evaluate_rates
 from sphstudy.scenes import build_scene
 from sphstudy.solver import Simulation
+from sphstudy.theory import hydrostatic_pressure
 
-from .helpers import simulation
+from .helpers import kernel_average, simulation
 
 
 def test_refined_cells_keep_volume_and_lattice():
@@ -95,7 +97,6 @@ def test_a_gauge_is_sized_by_the_resolution_at_it():
 def test_fine_layer_refusals():
     """Bad input names its field: a fine layer that is no whole number of spacings, and
     particle shifting (its anti-clumping term assumes one Δx) with more than one spacing."""
-    from sphstudy.fields import ConfigError
     with pytest.raises(ConfigError, match="'refine_depth'"):
         cfg = make_run_config("hydrostatic", {"spacing": 0.05, "refine_depth": 0.07})
         build_scene("hydrostatic", cfg.params, cfg.solver)
@@ -108,8 +109,6 @@ def test_fine_layer_refusals():
 def _tank_profile(**refine):
     """The 2D tank of ``test_hydrostatic`` (H = 1 m, Δx = 25 mm, h = 1.5 Δx) at half its width,
     settled for t √(g/H) = 20: the kernel-averaged pressure error on the centre line (Pa)."""
-    from sphstudy.theory import hydrostatic_pressure
-    from .helpers import kernel_average
     sim = simulation("hydrostatic", dimension=2, spacing=0.025, width=0.5, depth=1.0,
                      **refine)
     m0 = sim.by_id(sim.fluid.mass)

@@ -236,8 +236,8 @@ def density_gradient(fpk, fh, grid, prm, out):
     the support is cut; where L_i⁻¹'s smallest eigenvalue is below :data:`RENORM_EIG_MIN`
     (spray), L_i = I.  fpk: packed
     fluid rows in cell order, fh their smoothing lengths (m; each pair's kernel is
-    :func:`~.smoothing.pair_smoothing`'s); ``out`` (n, dim) is indexed like fpk (cell order), as the
-    rates' pair loop reads it.
+    :func:`~.smoothing.pair_smoothing`'s); ``out`` (n, dim) is indexed like fpk (cell
+    order), as the rates' pair loop reads it.
     """
     dim = grid.lo.shape[0]
     irho = 2 * dim + PACK_RHO
@@ -355,7 +355,8 @@ def shepard_density(pos, rho, mass, fh, bpos, brho, bvol, bh, grid, prm, active,
     normalised average of a density gradient would shift towards the interior.
     Frozen particles (``active`` 0, :mod:`.window`) keep theirs too.  fh, bh: the fluid's
     and the walls' smoothing lengths (m; each pair's kernel is
-    :func:`~.smoothing.pair_smoothing`'s).  out_rho is indexed by particle; the cell lists must match the positions.
+    :func:`~.smoothing.pair_smoothing`'s).  out_rho is indexed by particle; the cell
+    lists must match the positions.
     """
     dim = pos.shape[1]
     for k in prange(pos.shape[0]):

@@ -49,17 +49,12 @@ def pair_smoothing(h_i, h_j, multi, prm, dim):
 
     With a smoothing length per particle (``multi``: ``prm.multi_h``, passed as a literal
     by the hot loops, so that the uniform path compiles to the loop it always was) the pair
-    uses the mean
-    h_ij = (h_i + h_j)/2, which keeps ∇_i W_ij = −∇_j W_ji, so the pair forces stay
-    antisymmetric and momentum is conserved across a change of resolution (Monaghan 2005,
-    Rep. Prog. Phys. 68, §2.7).  Otherwise every pair has prm.h and the constants come from
-    ``prm`` unchanged (loop-invariant in the pair loops).
+    uses the mean h_ij = (h_i + h_j)/2, which keeps ∇_i W_ij = −∇_j W_ji, so the pair forces
+    stay antisymmetric and momentum is conserved across a change of resolution (Monaghan
+    2005, Rep. Prog. Phys. 68, §2.7).  Otherwise every pair has prm.h and the constants come
+    from ``prm`` unchanged (loop-invariant in the pair loops).
     """
     if multi:
         h = 0.5 * (h_i + h_j)
-        if dim == 2:
-            ad = 7.0 / (4.0 * math.pi * h * h)
-        else:
-            ad = 21.0 / (16.0 * math.pi * h * h * h)
-        return h, ad, 0.01 * h * h, 4.0 * h * h
+        return h, wendland_c2_alpha(h, dim), 0.01 * h * h, 4.0 * h * h
     return prm.h, prm.alpha_d, prm.eta2, 4.0 * prm.h * prm.h
