@@ -16,9 +16,12 @@ def simulation(scene: str, **overrides) -> Simulation:
                       cfg.solver)
 
 
-def kernel_average(sim: Simulation, points: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """Shepard average of a fluid particle field at ``points`` with the fluid's h."""
-    f, h = sim.fluid, sim.h
+def kernel_average(sim: Simulation, points: np.ndarray, values: np.ndarray, *,
+                   h: float | None = None) -> np.ndarray:
+    """Shepard average of a fluid particle field at ``points`` with smoothing length ``h``
+    (m; default the fluid's, the largest under more than one spacing)."""
+    f = sim.fluid
+    h = sim.h if h is None else h
     out = np.empty(points.shape[0])
     s = np.empty(points.shape[0])
     kernel_average_brute_force(points, f.pos, values, f.mass / f.rho, h,

@@ -179,3 +179,35 @@ def test_tank_with_a_fine_surface_layer_stays_hydrostatic():
     assert np.abs(rel[band]).max() < 0.10
     assert np.abs(rel[depth > 0.25 + reach]).max() < 0.015
     np.testing.assert_array_equal(sim.by_id(sim.fluid.mass), m0)
+
+
+def _impact_field(**spacing):
+    """The 10° wedge at 3 m/s (``wedge2d``, the scene's `riemann` defaults) in a 1.5 × 1.0
+    c_end tank, at t = 4 ms: the pressure (Pa) under the face, kernel-averaged with the
+    coarse run's h (12 mm) at the same 12 × 12 points for every run."""
+    sim = simulation("wedge2d", tank_half_width=1.5, tank_depth=1.0, **spacing)
+    sim.advance_to(0.004)
+    x, z = np.meshgrid(np.linspace(0.03, 0.40, 12), np.linspace(-0.02, -0.25, 12))
+    return kernel_average(sim, np.c_[x.ravel(), z.ravel()], sim.fluid.p, h=1.5 * 0.008)
+
+
+@pytest.mark.slow
+def test_a_fine_zone_carries_the_fine_runs_impact_pressure():
+    """Δx = 8 mm with a 4 mm zone of 1.2 × 0.25 c_end (0.71 × 0.15 m) along the face gives the
+    pressure field of the uniform 4 mm run, not that of the 8 mm one.
+
+    By 4 ms the first-contact pulse (c0 = 267 m/s) has crossed the zone's bottom, 0.15 m
+    down, and come back several times, and the probe points reach 0.1 m below it, so a
+    change of spacing that reflected or distorted the impact's pressure would show.
+    Measured, as the largest difference over the field's largest pressure (88 kPa): zone
+    3.3 % (r.m.s. 1.4 %), uniform 8 mm 26 % (r.m.s. 11 %).  The zone's share is what the
+    still tank's interface dipole (±8 % of the local pressure, within 2.5 coarse Δx of the
+    change, ``test_tank_with_a_fine_surface_layer_stays_hydrostatic``) leaves in a 12 mm
+    average; 6 % bounds it with room, a quarter of the coarse run's difference, so the test
+    tells a zone that works from one that is merely as good as its coarse water."""
+    fine = _impact_field(spacing=0.004)
+    zone = _impact_field(spacing=0.008, fine_half_width=1.2, fine_depth=0.25)
+    coarse = _impact_field(spacing=0.008)
+    scale = np.abs(fine).max()
+    assert np.abs(coarse - fine).max() / scale > 0.15
+    assert np.abs(zone - fine).max() / scale < 0.06
