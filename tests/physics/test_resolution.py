@@ -200,11 +200,12 @@ def test_a_fine_zone_carries_the_fine_runs_impact_pressure():
     down, and come back several times, and the probe points reach 0.1 m below it, so a
     change of spacing that reflected or distorted the impact's pressure would show.
     Measured, as the largest difference over the field's largest pressure (88 kPa): zone
-    3.3 % (r.m.s. 1.4 %), uniform 8 mm 26 % (r.m.s. 11 %).  The zone's share is what the
-    still tank's interface dipole (±8 % of the local pressure, within 2.5 coarse Δx of the
-    change, ``test_tank_with_a_fine_surface_layer_stays_hydrostatic``) leaves in a 12 mm
-    average; 6 % bounds it with room, a quarter of the coarse run's difference, so the test
-    tells a zone that works from one that is merely as good as its coarse water."""
+    3.3 % (r.m.s. 1.4 %), uniform 8 mm 26 % (r.m.s. 11 %).  Where the zone's share sits was
+    not located; the still tank's interface dipole (±8 % of the local pressure within 2.5
+    coarse Δx of the change, ``test_tank_with_a_fine_surface_layer_stays_hydrostatic``) is
+    of that order once averaged over 12 mm.  6 % bounds it with room and is a quarter of
+    the coarse run's difference, so the test tells a zone that works from one that is
+    merely as good as its coarse water."""
     fine = _impact_field(spacing=0.004)
     zone = _impact_field(spacing=0.008, fine_half_width=1.2, fine_depth=0.25)
     coarse = _impact_field(spacing=0.008)
